@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/app/tool.h"
+
+#include <iostream>
+#include <new>
+
+#include "autonav/core/format.h"
+#include "autonav/io/files.h"
+#include "autonav/io/stats_json.h"
+
+namespace autonav::app {
+
+Tool::Tool(std::string name, std::string description, std::string examples, std::string exit1,
+           std::string exit3)
+    : name_(std::move(name)), app_(std::move(description), name_) {
+  app_.set_version_flag("--version", name_ + " (autonav) " AUTONAV_VERSION);
+  app_.add_flag("-q,--quiet", quiet_, "Print errors only");
+  app_.add_flag("-v,--verbose", verbose_, "Print more detail");
+  app_.add_option("--stats", stats_path_, "Write run statistics as JSON to this file");
+  std::string footer = "\ne.g.:\n" + examples + "\nExit status:\n  0  success\n";
+  if (!exit1.empty()) footer += "  1  " + exit1 + "\n";
+  footer += "  2  bad usage or bad input (one line on stderr names the file and line)\n";
+  if (!exit3.empty()) footer += "  3  " + exit3 + "\n";
+  footer += "\nSee also: an-analyze an-encode an-solve an-extract an-check an-render (README.md)\n";
+  app_.footer(footer);
+}
+
+int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body) {
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app_.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app_.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << app_.version() << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << name_ << ": error: " << e.what() << " (see --help)\n";
+    return static_cast<int>(core::ExitCode::kBadInput);
+  }
+  try {
+    return static_cast<int>(body());
+  } catch (const core::Error& e) {
+    std::cerr << name_ << ": error: " << e.what() << "\n";
+    return static_cast<int>(e.code());
+  } catch (const std::bad_alloc&) {
+    std::cerr << name_ << ": error: out of memory\n";
+    return static_cast<int>(core::ExitCode::kNoAnswer);
+  } catch (const std::exception& e) {
+    std::cerr << name_ << ": error: internal error: " << e.what() << "\n";
+    return static_cast<int>(core::ExitCode::kBadInput);
+  }
+}
+
+void Tool::Info(const std::string& line) const {
+  if (!quiet_) std::cerr << name_ << ": " << line << "\n";
+}
+
+void Tool::Warn(const std::string& line) const {
+  if (!quiet_) std::cerr << name_ << ": warning: " << line << "\n";
+}
+
+void Tool::WriteStats(const core::Stats& stats) const {
+  if (stats_path_.empty()) return;
+  io::OutputFile out(stats_path_);
+  io::WriteStatsJson(out.stream(), stats);
+  out.Commit();
+}
+
+core::Vec2 ParsePoint(const std::string& text, const std::string& option) {
+  double v[2];
+  if (!core::ParseNumberList(text, 2, v)) {
+    throw core::UsageError(option + ": expected X,Y in metres, got '" + text + "'");
+  }
+  return {v[0], v[1]};
+}
+
+}  // namespace autonav::app

@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: MIT
+autonav_module(core SOURCES geometry.cpp format.cpp DEPS Threads::Threads)

@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: MIT
+autonav_module(io
+  SOURCES files.cpp pgm.cpp map_io.cpp movingai.cpp csv.cpp obstacles_csv.cpp stats_json.cpp
+  DEPS autonav_grid yaml-cpp)

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "autonav/grid/map.h"
+#include "autonav/io/pgm.h"
+
+namespace autonav::io {
+
+// The fields of a ROS map_server YAML file.
+struct MapYaml {
+  std::string image;
+  double resolution = 0;
+  double origin_x = 0;
+  double origin_y = 0;
+  double origin_yaw = 0;
+  bool negate = false;
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.196;
+  std::string mode = "trinary";  // trinary | scale | raw
+};
+
+// Parses map YAML; errors name `source` and the line of the offending key.
+MapYaml ParseMapYaml(std::istream& in, const std::string& source);
+
+// Classifies image pixels with map_server semantics: p = (255 - v) / 255 (v / 255 when negated);
+// occupied when p > occupied_thresh, free when p < free_thresh, unknown otherwise. In raw mode
+// the value is a percentage (0..100), anything else unknown. Row 0 of the image is the top.
+grid::Map MapFromImage(const MapYaml& yaml, const PgmImage& image);
+
+// Reads a map: a map_server YAML (image resolved relative to the YAML's folder) or, for a path
+// ending in ".map", a MovingAI grid with `movingai_cell` metres per cell.
+grid::Map ReadMap(const std::string& path, long long max_cells = 2000000000LL,
+                  double movingai_cell = 1.0);
+
+// Writes `yaml_path` and its image (same base name, ".pgm") atomically: 0 occupied, 254 free,
+// 205 unknown, trinary mode.
+void WriteMap(const std::string& yaml_path, const grid::Map& map);
+
+// The PGM image of a map as WriteMap stores it.
+PgmImage MapToImage(const grid::Map& map);
+
+}  // namespace autonav::io

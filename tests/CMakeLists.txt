@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: MIT
+include(GoogleTest)
+
+# tests/unit/<module>_test.cpp, one GoogleTest binary each.
+function(autonav_unit_test name)
+  add_executable(${name} unit/${name}.cpp)
+  target_link_libraries(${name} PRIVATE autonav GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE AUTONAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+autonav_unit_test(core_test)
+autonav_unit_test(io_test)
+autonav_unit_test(check_test)
+
+# Golden cases: every folder under golden/cases runs the real binaries and diffs their output.
+file(GLOB golden_cases RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/golden/cases
+     CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/cases/*/cmd)
+foreach(case_cmd ${golden_cases})
+  get_filename_component(case ${case_cmd} DIRECTORY)
+  add_test(NAME golden/${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/run.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/golden/cases/${case} ${CMAKE_BINARY_DIR}/bin)
+endforeach()

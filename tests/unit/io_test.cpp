@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "autonav/core/error.h"
+#include "autonav/io/map_io.h"
+#include "autonav/io/movingai.h"
+#include "autonav/io/obstacles_csv.h"
+#include "autonav/io/pgm.h"
+
+namespace autonav::io {
+namespace {
+
+// Runs `f` and returns the message of the core::Error it throws ("" if none).
+template <typename F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const core::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PgmTest, BinaryRoundTrip) {
+  PgmImage img{3, 2, 255, {0, 10, 20, 30, 254, 255}};
+  std::stringstream s;
+  WritePgm(s, img);
+  PgmImage back = ReadPgm(s, "x.pgm");
+  EXPECT_EQ(back.width, 3);
+  EXPECT_EQ(back.height, 2);
+  EXPECT_EQ(back.pixels, img.pixels);
+}
+
+TEST(PgmTest, AsciiWithCommentsAndMaxval) {
+  std::istringstream s("P2\n# a comment\n2 1\n# another\n15\n0 15\n");
+  PgmImage img = ReadPgm(s, "a.pgm");
+  EXPECT_EQ(img.pixels, (std::vector<uint8_t>{0, 255}));
+}
+
+TEST(PgmTest, TruncatedAndMalformedNameTheFile) {
+  std::istringstream truncated(std::string("P5\n4 4\n255\n") + std::string(5, '\0'));
+  EXPECT_EQ(ErrorOf([&] { ReadPgm(truncated, "t.pgm"); }),
+            "t.pgm:3: truncated pixel data: expected 16 bytes, got 5");
+  std::istringstream bad("P6\n1 1\n255\n");
+  EXPECT_EQ(ErrorOf([&] { ReadPgm(bad, "b.pgm"); }),
+            "b.pgm:1: not a PGM file (expected magic P5 or P2)");
+  std::istringstream huge("P5\n100000 100000\n255\n");
+  EXPECT_NE(ErrorOf([&] { ReadPgm(huge, "h.pgm", 1000000); }).find("exceeds the limit"),
+            std::string::npos);
+}
+
+TEST(MapYamlTest, ParsesFieldsAndReportsLines) {
+  std::istringstream s("image: m.pgm\nresolution: 0.05\norigin: [-1, 2.5, 0]\nnegate: 1\n");
+  MapYaml m = ParseMapYaml(s, "m.yaml");
+  EXPECT_EQ(m.image, "m.pgm");
+  EXPECT_DOUBLE_EQ(m.resolution, 0.05);
+  EXPECT_DOUBLE_EQ(m.origin_x, -1);
+  EXPECT_DOUBLE_EQ(m.origin_y, 2.5);
+  EXPECT_TRUE(m.negate);
+  std::istringstream missing("image: m.pgm\norigin: [0, 0, 0]\n");
+  EXPECT_EQ(ErrorOf([&] { ParseMapYaml(missing, "m.yaml"); }), "m.yaml: missing 'resolution'");
+  std::istringstream bad("image: m.pgm\nresolution: fast\norigin: [0, 0, 0]\n");
+  EXPECT_EQ(ErrorOf([&] { ParseMapYaml(bad, "m.yaml"); }),
+            "m.yaml:2: 'resolution' must be a number");
+}
+
+TEST(MapYamlTest, ImageRowZeroIsTheTopAndThresholdsClassify) {
+  MapYaml y;
+  y.resolution = 0.5;
+  y.origin_x = 1;
+  y.origin_y = 2;
+  PgmImage img{2, 2, 255, {0, 254, 205, 255}};  // top row: occupied, free; bottom: unknown, free
+  grid::Map map = MapFromImage(y, img);
+  EXPECT_EQ(map.at(0, 1), grid::Cell::kOccupied);
+  EXPECT_EQ(map.at(1, 1), grid::Cell::kFree);
+  EXPECT_EQ(map.at(0, 0), grid::Cell::kUnknown);
+  EXPECT_EQ(map.CellCenter(0, 1).x, 1.25);
+  EXPECT_EQ(map.CellCenter(0, 1).y, 2.75);
+  y.negate = true;  // now 0 is free and 255 occupied
+  grid::Map neg = MapFromImage(y, img);
+  EXPECT_EQ(neg.at(0, 1), grid::Cell::kFree);
+  EXPECT_EQ(neg.at(1, 0), grid::Cell::kOccupied);
+  EXPECT_EQ(MapToImage(map).pixels, (std::vector<uint8_t>{0, 254, 205, 254}));
+}
+
+TEST(MovingAiTest, ReadsTerrainBottomUp) {
+  std::istringstream s("type octile\nheight 2\nwidth 3\nmap\n.@T\nGSW\n");
+  grid::Map map = ReadMovingAiMap(s, "m.map");
+  EXPECT_EQ(map.width(), 3);
+  EXPECT_EQ(map.at(1, 1), grid::Cell::kOccupied);  // '@' on the top row
+  EXPECT_EQ(map.at(0, 0), grid::Cell::kFree);      // 'G' on the bottom row
+  EXPECT_EQ(map.at(2, 0), grid::Cell::kOccupied);  // water blocks a ground robot
+  std::istringstream bad("type octile\nheight 2\nwidth 3\nmap\n.@T\nG?W\n");
+  EXPECT_EQ(ErrorOf([&] { ReadMovingAiMap(bad, "m.map"); }),
+            "m.map:6: unknown terrain character '?'");
+}
+
+TEST(ObstaclesCsvTest, RoundTripWithBounds) {
+  core::Obstacles o;
+  o.comments = {"method=cover", "bounds=0,0,10,5"};
+  o.rects = {{1, 2, 3, 4.5}, {0, 0, 0.25, 0.125}};
+  std::stringstream s;
+  WriteObstacles(s, o);
+  EXPECT_EQ(s.str(),
+            "# method=cover\n# bounds=0,0,10,5\nid,xmin,ymin,xmax,ymax\n"
+            "0,1,2,3,4.5\n1,0,0,0.25,0.125\n");
+  core::Obstacles back = ReadObstacles(s, "o.csv");
+  EXPECT_EQ(back.rects, o.rects);
+  ASSERT_TRUE(back.bounds.has_value());
+  EXPECT_EQ(*back.bounds, (core::Rect{0, 0, 10, 5}));
+}
+
+TEST(ObstaclesCsvTest, ErrorsNameLineAndColumn) {
+  std::istringstream missing("id,xmin,ymin,xmax\n0,1,2,3\n");
+  EXPECT_EQ(ErrorOf([&] { ReadObstacles(missing, "o.csv"); }),
+            "o.csv:1: missing column 'ymax' in header");
+  std::istringstream nan("id,xmin,ymin,xmax,ymax\n0,1,2,3,4\n1,1,abc,3,4\n");
+  EXPECT_EQ(ErrorOf([&] { ReadObstacles(nan, "o.csv"); }),
+            "o.csv:3: column 'ymin': 'abc' is not a number");
+  std::istringstream shortrow("id,xmin,ymin,xmax,ymax\n0,1,2,3\n");
+  EXPECT_EQ(ErrorOf([&] { ReadObstacles(shortrow, "o.csv"); }),
+            "o.csv:2: expected 5 fields, got 4");
+  std::istringstream empty("");
+  EXPECT_EQ(ErrorOf([&] { ReadObstacles(empty, "o.csv"); }),
+            "o.csv:1: empty file: expected a header row");
+}
+
+TEST(PlanCsvTest, RoundTripAndOrder) {
+  core::Plan p{{{0, 0}, {1.5, -2}}};
+  std::stringstream s;
+  WritePlan(s, p);
+  EXPECT_EQ(s.str(), "i,x,y\n0,0,0\n1,1.5,-2\n");
+  EXPECT_EQ(ReadPlan(s, "p.csv").points, p.points);
+  std::istringstream order("i,x,y\n0,0,0\n2,1,1\n");
+  EXPECT_EQ(ErrorOf([&] { ReadPlan(order, "p.csv"); }),
+            "p.csv:3: way-point index 2 out of order: expected 1");
+  std::istringstream none("i,x,y\n");
+  EXPECT_EQ(ErrorOf([&] { ReadPlan(none, "p.csv"); }), "p.csv:1: plan has no way-points");
+}
+
+}  // namespace
+}  // namespace autonav::io
