@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/io/formula_header.h"
+
+#include <istream>
+#include <map>
+#include <sstream>
+
+#include "autonav/core/error.h"
+#include "autonav/core/format.h"
+
+namespace autonav::io {
+namespace {
+
+constexpr char kPrefix[] = "; autonav:";
+
+std::string Pair(core::Vec2 p) { return core::FormatFixed(p.x) + "," + core::FormatFixed(p.y); }
+
+}  // namespace
+
+std::string FormatFormulaHeader(const FormulaHeader& h) {
+  const core::Rect& b = h.bounds;
+  return std::string(kPrefix) + " encoding=" + h.encoding + " steps=" + std::to_string(h.steps) +
+         " start=" + Pair(h.start) + " goal=" + Pair(h.goal) +
+         " max_step=" + core::FormatFixed(h.max_step) + " inflate=" + core::FormatFixed(h.inflate) +
+         " margin=" + core::FormatFixed(h.margin) + " bounds=" + Pair({b.xmin, b.ymin}) + "," +
+         Pair({b.xmax, b.ymax}) + " obstacles=" + std::to_string(h.obstacles);
+}
+
+FormulaHeader ReadFormulaHeader(std::istream& in, const std::string& source) {
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.rfind(kPrefix, 0) == 0) break;
+  }
+  if (line.rfind(kPrefix, 0) != 0) {
+    throw core::InputError(source, 0,
+                           "no '; autonav:' header line: not a formula written by an-encode");
+  }
+  std::map<std::string, std::string> fields;
+  std::istringstream words(line.substr(sizeof kPrefix - 1));
+  std::string word;
+  while (words >> word) {
+    size_t eq = word.find('=');
+    if (eq == std::string::npos)
+      throw core::InputError(source, line_no, "header field '" + word + "' is not key=value");
+    fields[word.substr(0, eq)] = word.substr(eq + 1);
+  }
+  auto get = [&](const char* key) {
+    auto it = fields.find(key);
+    if (it == fields.end())
+      throw core::InputError(source, line_no, std::string("header lacks '") + key + "='");
+    return it->second;
+  };
+  auto numbers = [&](const char* key, int count, double* out) {
+    if (!core::ParseNumberList(get(key), count, out)) {
+      throw core::InputError(source, line_no,
+                             std::string("header field '") + key + "' is malformed");
+    }
+  };
+  FormulaHeader h;
+  h.encoding = get("encoding");
+  double v[4];
+  numbers("steps", 1, v);
+  if (v[0] < 1 || v[0] > 1e6 || v[0] != static_cast<int>(v[0])) {
+    throw core::InputError(source, line_no, "header field 'steps' must be a positive integer");
+  }
+  h.steps = static_cast<int>(v[0]);
+  numbers("start", 2, v);
+  h.start = {v[0], v[1]};
+  numbers("goal", 2, v);
+  h.goal = {v[0], v[1]};
+  numbers("max_step", 1, &h.max_step);
+  numbers("inflate", 1, &h.inflate);
+  numbers("margin", 1, &h.margin);
+  numbers("bounds", 4, v);
+  h.bounds = {v[0], v[1], v[2], v[3]};
+  numbers("obstacles", 1, v);
+  h.obstacles = static_cast<int>(v[0]);
+  return h;
+}
+
+}  // namespace autonav::io
