@@ -1,0 +1,3 @@
+// SPDX-License-Identifier: MIT
+// Placeholder; filled in by the encoder work.
+namespace autonav::smt {}
