@@ -5,7 +5,8 @@
 #   run.sh CASE_DIR BIN_DIR [--update]
 #
 # A case is a folder with `cmd`, a bash script run in an empty scratch folder with the an-*
-# binaries on PATH and CASE (the case folder), DATA (tests/data) and MAPS (maps/) set. Its
+# binaries on PATH and CASE (the case folder), DATA (tests/data), MAPS (maps/) and INPUTS set;
+# INPUTS=inputs is a copy of tests/golden/inputs inside the scratch folder, not compared. Its
 # expected/ folder holds `exit` (the exit status), `stderr`, `stdout` when it printed any, and
 # every file the command left in the scratch folder. A file that is not expected — such as a
 # partial output after an error — fails the case. --update rewrites expected/ from this run.
@@ -17,7 +18,9 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
-export CASE="$case_dir" DATA="$root/tests/data" MAPS="$root/maps" PATH="$bin_dir:$PATH"
+# Shared inputs are copied in, so messages name them by the same relative path on every machine.
+cp -r "$root/tests/golden/inputs" "$scratch/inputs"
+export CASE="$case_dir" DATA="$root/tests/data" MAPS="$root/maps" INPUTS=inputs PATH="$bin_dir:$PATH"
 (cd "$scratch" && bash "$case_dir/cmd" >"$scratch/.stdout" 2>"$scratch/.stderr")
 echo $? >"$scratch/.exit"
 
@@ -27,7 +30,7 @@ if [ "$update" = "--update" ]; then
   cp "$scratch/.exit" "$case_dir/expected/exit"
   cp "$scratch/.stderr" "$case_dir/expected/stderr"
   [ -s "$scratch/.stdout" ] && cp "$scratch/.stdout" "$case_dir/expected/stdout"
-  (cd "$scratch" && find . -type f ! -name '.*' -exec cp --parents {} "$case_dir/expected/" \;)
+  (cd "$scratch" && find . -path ./inputs -prune -o -type f ! -name '.*' -exec cp --parents {} "$case_dir/expected/" \;)
   echo "updated $(basename "$case_dir")"
   exit 0
 fi
@@ -47,7 +50,7 @@ elif [ -s "$scratch/.stdout" ]; then
   fail "unexpected output on stdout"
 fi
 # The produced files must be exactly the expected ones.
-produced=$(cd "$scratch" && find . -type f ! -name '.*' | sort)
+produced=$(cd "$scratch" && find . -path ./inputs -prune -o -type f ! -name '.*' -print | sort)
 wanted=$(cd "$expected" && find . -type f ! -name exit ! -name stderr ! -name stdout | sort)
 if [ "$produced" != "$wanted" ]; then
   fail "files differ: produced [$(echo $produced)] expected [$(echo $wanted)]"

@@ -43,7 +43,7 @@ class HeaderReader {
       if (++digits > 12) Fail(std::string(what) + " is too large");
     }
     if (digits == 0) {
-      Fail(in_.peek() == EOF ? std::string("truncated header: missing ") + what
+      Fail(in_.peek() == EOF ? std::string("truncated file: missing ") + what
                              : std::string("expected ") + what + " (a non-negative integer)");
     }
     return v;

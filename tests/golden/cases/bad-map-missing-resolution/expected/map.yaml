@@ -1,0 +1,2 @@
+image: inputs/door.pgm
+origin: [0, 0, 0]
