@@ -103,9 +103,11 @@ CheckResult CheckPlan(const grid::Map& map, const core::Plan& plan, const CheckO
       Vec2 c = map.CellCenter(n.i, n.j);
       result.distance = n.distance;
       fail(Verdict::kCollides, static_cast<int>(k), c,
-           "segment " + std::to_string(k) + " " + Point(a) + " -> " + Point(b) + " passes within " +
-               core::FormatFixed(n.distance) + " m of the blocked cell at " + Point(c) +
-               " (robot radius " + core::FormatFixed(options.inflate) + " m)");
+           "segment " + std::to_string(k) + " " + Point(a) + " -> " + Point(b) +
+               (n.distance == 0 ? std::string(" runs through")
+                                : " passes within " + core::FormatFixed(n.distance) + " m of") +
+               " the blocked cell at " + Point(c) + " (robot radius " +
+               core::FormatFixed(options.inflate) + " m)");
       for (size_t r = k + 1; r < segments; ++r) result.length += core::Distance(pts[r], pts[r + 1]);
       return result;
     }
