@@ -34,8 +34,9 @@ class LraFacesEncoder : public Encoder {
     AddPathSections(p, &f);
     Section s;
     s.title = "Obstacles";
-    s.comment = {"free_t_k: segment t, from way-point t to t+1, lies beyond one face of obstacle k",
-                 "inflated by inflate + margin: both end points left of it, right, below or above."};
+    s.comment = {
+        "free_t_k: segment t, from way-point t to t+1, lies beyond one face of obstacle k",
+        "inflated by inflate + margin: both end points left of it, right, below or above."};
     AddObstacleList(p, &s.comment);
     for (const SegmentObstacle& pair : p.pairs) {
       s.assertions.push_back({"free_" + std::to_string(pair.t) + "_" + std::to_string(pair.k),

@@ -45,9 +45,10 @@ class NraPaperEncoder : public Encoder {
     AddPathSections(p, &f);
     Section s;
     s.title = "Obs_freepath";
-    s.comment = {"free_t_k: the line a_t_k*x + b_t_k*y + c_t_k = 0 has both end points of segment t",
-                 "strictly on its positive side and the four corners of obstacle k, inflated by",
-                 "inflate + margin, strictly on its negative side."};
+    s.comment = {
+        "free_t_k: the line a_t_k*x + b_t_k*y + c_t_k = 0 has both end points of segment t",
+        "strictly on its positive side and the four corners of obstacle k, inflated by",
+        "inflate + margin, strictly on its negative side."};
     AddObstacleList(p, &s.comment);
     for (const SegmentObstacle& pair : p.pairs) {
       std::string suffix = "_" + std::to_string(pair.t) + "_" + std::to_string(pair.k);

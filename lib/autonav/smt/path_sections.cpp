@@ -61,10 +61,10 @@ Section MovSection(const Problem& p) {
   s.comment = {"Each move is shorter than max_step = " + Num6(v) +
                " m along both axes: |x_{t+1} - x_t| < v and |y_{t+1} - y_t| < v."};
   for (int t = 0; t < m; ++t) {
-    s.assertions.push_back({"mov_" + std::to_string(t),
-                            And({Lt(Sub(X(t + 1), X(t)), Num(v)), Lt(Sub(X(t), X(t + 1)), Num(v)),
-                                 Lt(Sub(Y(t + 1), Y(t)), Num(v)),
-                                 Lt(Sub(Y(t), Y(t + 1)), Num(v))})});
+    s.assertions.push_back(
+        {"mov_" + std::to_string(t),
+         And({Lt(Sub(X(t + 1), X(t)), Num(v)), Lt(Sub(X(t), X(t + 1)), Num(v)),
+              Lt(Sub(Y(t + 1), Y(t)), Num(v)), Lt(Sub(Y(t), Y(t + 1)), Num(v))})});
   }
   return s;
 }
@@ -78,9 +78,9 @@ Section BoundsSection(const Problem& p) {
                Num6(b.ymin) + "," + Num6(b.xmax) + "," + Num6(b.ymax) + ": the map shrunk by " +
                "inflate + margin = " + Num6(p.clearance()) + " m."};
   for (int t = 0; t <= p.options.steps; ++t) {
-    s.assertions.push_back({"bounds_" + std::to_string(t),
-                            And({Ge(X(t), Num(w.xmin)), Le(X(t), Num(w.xmax)),
-                                 Ge(Y(t), Num(w.ymin)), Le(Y(t), Num(w.ymax))})});
+    s.assertions.push_back(
+        {"bounds_" + std::to_string(t), And({Ge(X(t), Num(w.xmin)), Le(X(t), Num(w.xmax)),
+                                             Ge(Y(t), Num(w.ymin)), Le(Y(t), Num(w.ymax))})});
   }
   return s;
 }
@@ -100,8 +100,8 @@ void AddObstacleList(const Problem& p, std::vector<std::string>* comment) {
   }
   if (p.pruned) {
     comment->push_back(
-        "Pruned: " + std::to_string(p.pair_total() - static_cast<int>(p.pairs.size())) + " of " +
-        std::to_string(p.pair_total()) +
+        "Pruned: " + std::to_string(p.pair_total() - static_cast<long long>(p.pairs.size())) +
+        " of " + std::to_string(p.pair_total()) +
         " pairs whose segment cannot reach the obstacle (L-inf distance t*v from the start and "
         "(M-t)*v from the goal).");
   }

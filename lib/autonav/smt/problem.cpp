@@ -17,6 +17,8 @@ constexpr double kSnapLimit = 1e6;
 // Reachable boxes are computed in floating point; they are widened by this much so that rounding
 // never makes them smaller than the exact ones.
 constexpr double kReachSlack = 1e-6;
+// More way-points than any planning query needs; keeps the formula size in check.
+constexpr int kMaxSteps = 100000;
 
 double Snap(double v) {
   double d = v;
@@ -37,6 +39,9 @@ void CheckValues(const EncodeOptions& o) {
   auto finite = [](core::Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); };
   if (!finite(o.start) || !finite(o.goal)) throw core::UsageError("start and goal must be finite");
   if (o.steps < 1) throw core::UsageError("--steps must be at least 1");
+  if (o.steps > kMaxSteps) {
+    throw core::UsageError("--steps must be at most " + std::to_string(kMaxSteps));
+  }
   if (!(o.max_step > 0)) throw core::UsageError("--max-step must be positive");
   if (!(o.inflate >= 0)) throw core::UsageError("--inflate must not be negative");
   if (!(o.margin >= 0)) throw core::UsageError("--margin must not be negative");
@@ -143,8 +148,8 @@ Problem MakeProblem(const EncodeOptions& options, const core::Obstacles& obstacl
                            core::FormatFixed(c) + " m");
   }
   for (const core::Rect& r : obstacles.rects) {
-    p.inflated.push_back({SnapDown(r.xmin - c), SnapDown(r.ymin - c), SnapUp(r.xmax + c),
-                          SnapUp(r.ymax + c)});
+    p.inflated.push_back(
+        {SnapDown(r.xmin - c), SnapDown(r.ymin - c), SnapUp(r.xmax + c), SnapUp(r.ymax + c)});
   }
   CheckPoint(p, "start", options.start);
   CheckPoint(p, "goal", options.goal);

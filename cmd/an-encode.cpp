@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+// an-encode: writes "a safe way-point path exists" as an SMT-LIB formula.
+#include <optional>
+#include <string>
+
+#include "autonav/app/tool.h"
+#include "autonav/core/format.h"
+#include "autonav/io/files.h"
+#include "autonav/io/obstacles_csv.h"
+#include "autonav/io/smtlib_writer.h"
+#include "autonav/smt/encode.h"
+#include "autonav/smt/encoder.h"
+
+using autonav::core::ExitCode;
+
+namespace {
+
+// "auto" or x0,y0,x1,y1.
+std::optional<autonav::core::Rect> ParseBounds(const std::string& text) {
+  if (text == "auto") return std::nullopt;
+  double b[4];
+  if (!autonav::core::ParseNumberList(text, 4, b)) {
+    throw autonav::core::UsageError("--bounds: expected auto or x0,y0,x1,y1, got '" + text + "'");
+  }
+  return autonav::core::Rect{b[0], b[1], b[2], b[3]};
+}
+
+std::string EncodingHelp() {
+  std::string help = "Encoding (smt/encodings.md):";
+  for (const std::string& name : autonav::smt::EncoderNames()) {
+    help += "\n  " + name + ": " + autonav::smt::MakeEncoder(name)->description();
+  }
+  return help;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  autonav::app::Tool tool(
+      "an-encode",
+      "Encode a safe way-point path among obstacle rectangles as an SMT-LIB formula: way-points\n"
+      "x_t, y_t for t = 0..steps start at --start, reach --goal and stay, move less than\n"
+      "--max-step per axis, keep a disc of radius --inflate (+ --margin) inside the bounds and\n"
+      "off every obstacle. Solve it with an-solve, z3 or cvc5; read it back with an-extract.",
+      "  an-encode obstacles.csv --start 1,1 --goal 9,9 --steps 8 --max-step 1.5 --inflate 0.2 "
+      "-o plan.smt2\n"
+      "  an-encode obstacles.csv --start 1,1 --goal 9,9 --steps 8 --max-step 1.5 --inflate 0.2 "
+      "--encoding nra-paper | z3 -in\n");
+  auto& app = tool.app();
+  std::string obstacles_path, start_text, goal_text, bounds_text = "auto", output = "-";
+  autonav::smt::EncodeOptions options;
+  bool prune = false, no_prune = false;
+  app.add_option("obstacles", obstacles_path, "Obstacle CSV (id,xmin,ymin,xmax,ymax); - for stdin")
+      ->required();
+  app.add_option("--start", start_text, "Start X,Y in metres")->required();
+  app.add_option("--goal", goal_text, "Goal X,Y in metres")->required();
+  app.add_option("--steps", options.steps, "Number of moves M (way-points 0..M)")->required();
+  app.add_option("--max-step", options.max_step, "Each move is shorter than this per axis (m)")
+      ->required();
+  app.add_option("--inflate", options.inflate, "Robot radius R in metres")->required();
+  app.add_option("--margin", options.margin, "Extra clearance beyond --inflate (m)")
+      ->capture_default_str();
+  app.add_option("--bounds", bounds_text,
+                 "Map extent: auto (the CSV's '# bounds=', else a box around obstacles, start and "
+                 "goal) or x0,y0,x1,y1")
+      ->capture_default_str();
+  app.add_option("--encoding", options.encoding, EncodingHelp())->capture_default_str();
+  app.add_flag("--prune", prune,
+               "Leave out (segment, obstacle) pairs that reachability rules out (exact; default "
+               "for lra-faces)");
+  app.add_flag("--no-prune", no_prune, "Constrain every pair (default for nra-paper)");
+  app.add_option("-o,--output", output, "Formula file; - for stdout")->capture_default_str();
+
+  return tool.Run(argc, argv, [&] {
+    options.start = autonav::app::ParsePoint(start_text, "--start");
+    options.goal = autonav::app::ParsePoint(goal_text, "--goal");
+    options.bounds = ParseBounds(bounds_text);
+    if (prune && no_prune) throw autonav::core::UsageError("--prune and --no-prune conflict");
+    if (prune || no_prune) options.prune = prune;
+    autonav::smt::MakeEncoder(options.encoding);  // an unknown name fails before reading input
+    autonav::io::InputFile in(obstacles_path);
+    autonav::core::Obstacles obstacles = autonav::io::ReadObstacles(in.stream(), in.name());
+    autonav::smt::EncodeResult result = autonav::smt::Encode(options, obstacles, in.name());
+
+    autonav::io::OutputFile out(output);
+    autonav::io::WriteSmtLib(out.stream(), result.formula);
+    out.Commit();
+    for (const std::string& w : result.warnings) tool.Warn(w);
+    autonav::core::Stats stats;
+    autonav::smt::AddEncodeStats(result, &stats);
+    tool.WriteStats(stats);
+    const auto& c = result.counts;
+    tool.Info(options.encoding + " (" + result.formula.logic + "): " + std::to_string(c.variables) +
+              " variables, " + std::to_string(c.assertions) + " assertions, " +
+              std::to_string(c.atoms) + " atoms; " + std::to_string(result.problem.pairs.size()) +
+              " of " + std::to_string(result.problem.pair_total()) + " (segment, obstacle) pairs" +
+              (result.problem.pruned ? " after pruning" : "") + " -> " + output);
+    return ExitCode::kSuccess;
+  });
+}

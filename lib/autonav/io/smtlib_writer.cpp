@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/io/smtlib_writer.h"
+
+#include <charconv>
+#include <ostream>
+#include <stdexcept>
+
+namespace autonav::io {
+namespace {
+
+const char* OpName(smt::Term::Op op) {
+  using Op = smt::Term::Op;
+  switch (op) {
+    case Op::kAnd:
+      return "and";
+    case Op::kOr:
+      return "or";
+    case Op::kImplies:
+      return "=>";
+    case Op::kEq:
+      return "=";
+    case Op::kLt:
+      return "<";
+    case Op::kLe:
+      return "<=";
+    case Op::kGt:
+      return ">";
+    case Op::kGe:
+      return ">=";
+    case Op::kAdd:
+      return "+";
+    case Op::kSub:
+      return "-";
+    case Op::kMul:
+      return "*";
+    case Op::kVar:
+    case Op::kConst:
+      break;
+  }
+  throw std::logic_error("smtlib_writer: not an operator");
+}
+
+void AppendTerm(const smt::Term& t, std::string* out) {
+  if (t.op == smt::Term::Op::kVar) {
+    *out += t.name;
+    return;
+  }
+  if (t.op == smt::Term::Op::kConst) {
+    *out += SmtLibReal(t.value);
+    return;
+  }
+  *out += '(';
+  *out += OpName(t.op);
+  for (const smt::Term& a : t.args) {
+    *out += ' ';
+    AppendTerm(a, out);
+  }
+  *out += ')';
+}
+
+// A quoted-symbol body may not contain '|' or '\'.
+std::string QuotedSymbolText(const std::string& s) {
+  std::string r = s;
+  for (char& c : r) {
+    if (c == '|' || c == '\\' || c == '\n' || c == '\r') c = '_';
+  }
+  return r;
+}
+
+void WriteComment(std::ostream& out, const std::string& line) {
+  out << (line.empty() ? ";" : "; " + line) << "\n";
+}
+
+void WriteSection(std::ostream& out, const smt::Section& s) {
+  out << "\n";
+  WriteComment(out, "---- " + s.title + " ----");
+  for (const std::string& line : s.comment) WriteComment(out, line);
+  for (const std::string& d : s.declarations) out << "(declare-const " << d << " Real)\n";
+  std::string text;
+  for (const smt::Assertion& a : s.assertions) {
+    text.clear();
+    AppendTerm(a.term, &text);
+    if (a.name.empty()) {
+      out << "(assert " << text << ")\n";
+    } else {
+      out << "(assert (! " << text << " :named " << a.name << "))\n";
+    }
+  }
+}
+
+}  // namespace
+
+std::string SmtLibReal(double value) {
+  if (value == 0) return "0.0";  // also -0
+  bool negative = value < 0;
+  char buf[400];  // fixed notation of any finite double fits
+  auto [end, ec] =
+      std::to_chars(buf, buf + sizeof buf, negative ? -value : value, std::chars_format::fixed);
+  if (ec != std::errc()) throw std::invalid_argument("smtlib_writer: constant not finite");
+  std::string digits(buf, end);
+  if (digits.find('.') == std::string::npos) digits += ".0";
+  return negative ? "(- " + digits + ")" : digits;
+}
+
+std::string SmtLibTerm(const smt::Term& term) {
+  std::string text;
+  AppendTerm(term, &text);
+  return text;
+}
+
+void WriteSmtLib(std::ostream& out, const smt::Formula& f) {
+  out << "(set-option :produce-models true)\n";
+  out << "(set-info :smt-lib-version 2.6)\n";
+  out << "(set-logic " << f.logic << ")\n";
+  out << "(set-info :source |" << QuotedSymbolText(f.source) << "|)\n";
+  out << "(set-info :status unknown)\n";
+  if (!f.header.empty()) out << f.header << "\n";
+  for (const std::string& line : f.comments) WriteComment(out, line);
+  for (const smt::Section& s : f.sections) WriteSection(out, s);
+  out << "\n(check-sat)\n(get-value (";
+  for (size_t i = 0; i < f.get_values.size(); ++i) out << (i ? " " : "") << f.get_values[i];
+  out << "))\n(exit)\n";
+}
+
+}  // namespace autonav::io

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "autonav/core/geometry.h"
+#include "autonav/core/obstacles.h"
+
+namespace autonav::smt {
+
+// What an-encode is asked: a path of `steps` moves from `start` to `goal`, each move shorter than
+// `max_step` along both axes, for a disc of radius `inflate` kept `margin` further from every
+// obstacle and inside `bounds` (nullopt: the obstacle file's `# bounds=`, else a box around the
+// obstacles, start and goal). `prune` nullopt means the encoder's default.
+struct EncodeOptions {
+  core::Vec2 start;
+  core::Vec2 goal;
+  int steps = 0;
+  double max_step = 0;
+  double inflate = 0;
+  double margin = 1e-3;
+  std::optional<core::Rect> bounds;
+  std::string encoding = "lra-faces";
+  std::optional<bool> prune;
+};
+
+// A (segment, obstacle) pair that needs an obstacle constraint: segment t joins way-points t and
+// t + 1.
+struct SegmentObstacle {
+  int t = 0;
+  int k = 0;
+};
+
+// The checked, resolved problem every encoder works from. The derived constants (shrunk bounds,
+// inflated rectangles) lie on a 1e-9 m decimal grid, rounded so that the formula is never less
+// safe than the exact values: obstacles outward, bounds inward.
+struct Problem {
+  EncodeOptions options;
+  std::string source;  // the obstacle file, for messages
+  int obstacle_count = 0;
+  core::Rect map_bounds;               // before shrinking
+  std::string bounds_origin;           // "--bounds", "file" or "box"
+  core::Rect waypoint_bounds;          // map_bounds shrunk by inflate + margin
+  std::vector<core::Rect> inflated;    // obstacle k inflated by inflate + margin
+  bool pruned = false;                 // whether `pairs` left out unreachable pairs
+  std::vector<SegmentObstacle> pairs;  // ordered by t, then k
+  bool trivially_infeasible = false;   // L-inf(start, goal) >= steps * max_step
+
+  double clearance() const { return options.inflate + options.margin; }
+  long long pair_total() const { return 1LL * options.steps * obstacle_count; }
+};
+
+// Validates `options` against `obstacles` (read from `source`) and resolves the geometry.
+// Throws core::UsageError for bad values and core::InputError (naming `source`) when the start or
+// goal lies inside an inflated obstacle.
+Problem MakeProblem(const EncodeOptions& options, const core::Obstacles& obstacles,
+                    const std::string& source, bool prune);
+
+// A closed box holding every place way-point t can reach: within L-inf distance t * max_step of
+// the start, (steps - t) * max_step of the goal (every model ends at the goal) and inside the
+// way-point bounds, widened by 1e-6 m against rounding; nullopt when empty.
+std::optional<core::Rect> ReachableBox(const Problem& problem, int t);
+
+// The decimal grid of the derived constants: the largest grid value <= v, the smallest >= v.
+double SnapDown(double v);
+double SnapUp(double v);
+
+}  // namespace autonav::smt
