@@ -1,4 +1,3 @@
 # SPDX-License-Identifier: MIT
 autonav_tool(an-check)
-autonav_tool(an-analyze)
 autonav_tool(an-encode)
