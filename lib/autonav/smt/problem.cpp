@@ -14,6 +14,7 @@ constexpr int kGridDecimals = 9;
 constexpr double kGridStep = 1e-9;
 // Beyond this magnitude the grid is finer than a double's resolution; values stay unsnapped.
 constexpr double kSnapLimit = 1e6;
+constexpr double kNoise = 1e-12;
 // Reachable boxes are computed in floating point; they are widened by this much so that rounding
 // never makes them smaller than the exact ones.
 constexpr double kReachSlack = 1e-6;
@@ -24,6 +25,12 @@ double Snap(double v) {
   double d = v;
   core::ParseDouble(core::FormatFixed(v, kGridDecimals), &d);
   return d;
+}
+
+// Sums of decimal inputs such as 4 - 0.201 land a few ulps off the grid value they stand for;
+// that value is taken as is rather than rounded a whole grid step outward.
+bool IsNoise(double grid_value, double v) {
+  return std::fabs(grid_value - v) <= kNoise * std::max(1.0, std::fabs(v));
 }
 
 std::string Point(core::Vec2 p) {
@@ -119,14 +126,14 @@ void ComputePairs(Problem* p, bool prune) {
 double SnapDown(double v) {
   if (!(std::fabs(v) < kSnapLimit)) return v;
   double d = Snap(v);
-  if (d > v) d = Snap(d - kGridStep);
+  if (d > v && !IsNoise(d, v)) d = Snap(d - kGridStep);
   return d;
 }
 
 double SnapUp(double v) {
   if (!(std::fabs(v) < kSnapLimit)) return v;
   double d = Snap(v);
-  if (d < v) d = Snap(d + kGridStep);
+  if (d < v && !IsNoise(d, v)) d = Snap(d + kGridStep);
   return d;
 }
 

@@ -35,7 +35,7 @@ struct SegmentObstacle {
 
 // The checked, resolved problem every encoder works from. The derived constants (shrunk bounds,
 // inflated rectangles) lie on a 1e-9 m decimal grid, rounded so that the formula is never less
-// safe than the exact values: obstacles outward, bounds inward.
+// safe than the computed values (obstacles outward, bounds inward) beyond 1e-12 relative noise.
 struct Problem {
   EncodeOptions options;
   std::string source;  // the obstacle file, for messages
@@ -63,7 +63,8 @@ Problem MakeProblem(const EncodeOptions& options, const core::Obstacles& obstacl
 // way-point bounds, widened by 1e-6 m against rounding; nullopt when empty.
 std::optional<core::Rect> ReachableBox(const Problem& problem, int t);
 
-// The decimal grid of the derived constants: the largest grid value <= v, the smallest >= v.
+// The decimal grid of the derived constants: the largest grid value <= v, the smallest >= v,
+// except that a grid value within 1e-12 (relative) of v counts as v. Values beyond 1e6 stay.
 double SnapDown(double v);
 double SnapUp(double v);
 
