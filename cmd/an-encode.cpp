@@ -33,6 +33,72 @@ std::string EncodingHelp() {
   return help;
 }
 
+// The command line as given; Resolve() turns it into EncodeOptions.
+struct Flags {
+  std::string obstacles_path;
+  std::string start;
+  std::string goal;
+  std::string bounds = "auto";
+  std::string output = "-";
+  bool prune = false;
+  bool no_prune = false;
+  autonav::smt::EncodeOptions options;
+
+  void Register(CLI::App& app) {
+    app.add_option("obstacles", obstacles_path,
+                   "Obstacle CSV (id,xmin,ymin,xmax,ymax); - for stdin")
+        ->required();
+    app.add_option("--start", start, "Start X,Y in metres")->required();
+    app.add_option("--goal", goal, "Goal X,Y in metres")->required();
+    app.add_option("--steps", options.steps, "Number of moves M (way-points 0..M)")->required();
+    app.add_option("--max-step", options.max_step, "Each move is shorter than this per axis (m)")
+        ->required();
+    app.add_option("--inflate", options.inflate, "Robot radius R in metres")->required();
+    app.add_option("--margin", options.margin, "Extra clearance beyond --inflate (m)")
+        ->capture_default_str();
+    app.add_option("--bounds", bounds,
+                   "Map extent: auto (the CSV's '# bounds=', else a box around obstacles, start "
+                   "and goal) or x0,y0,x1,y1")
+        ->capture_default_str();
+    app.add_option("--encoding", options.encoding, EncodingHelp())->capture_default_str();
+    app.add_flag("--prune", prune,
+                 "Leave out (segment, obstacle) pairs that reachability rules out (exact; default "
+                 "for lra-faces)");
+    app.add_flag("--no-prune", no_prune, "Constrain every pair (default for nra-paper)");
+    app.add_option("-o,--output", output, "Formula file; - for stdout")->capture_default_str();
+  }
+
+  autonav::smt::EncodeOptions Resolve() const {
+    autonav::smt::EncodeOptions o = options;
+    o.start = autonav::app::ParsePoint(start, "--start");
+    o.goal = autonav::app::ParsePoint(goal, "--goal");
+    o.bounds = ParseBounds(bounds);
+    if (prune && no_prune) throw autonav::core::UsageError("--prune and --no-prune conflict");
+    if (prune || no_prune) o.prune = prune;
+    autonav::smt::MakeEncoder(o.encoding);  // an unknown name fails before any input is read
+    return o;
+  }
+};
+
+std::string Summary(const autonav::smt::EncodeResult& r, const std::string& output) {
+  const auto& c = r.counts;
+  const auto& p = r.problem;
+  return p.options.encoding + " (" + r.formula.logic + "): " + std::to_string(c.variables) +
+         " variables, " + std::to_string(c.assertions) + " assertions, " + std::to_string(c.atoms) +
+         " atoms; " + std::to_string(p.pairs.size()) + " of " + std::to_string(p.pair_total()) +
+         " (segment, obstacle) pairs" + (p.pruned ? " after pruning" : "") + " -> " + output;
+}
+
+std::string BoundsLine(const autonav::smt::Problem& p) {
+  auto text = [](const autonav::core::Rect& r) {
+    using autonav::core::FormatFixed;
+    return FormatFixed(r.xmin, 9) + "," + FormatFixed(r.ymin, 9) + "," + FormatFixed(r.xmax, 9) +
+           "," + FormatFixed(r.ymax, 9);
+  };
+  return "bounds " + text(p.map_bounds) + " (" + p.bounds_origin + "), way-points in " +
+         text(p.waypoint_bounds);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,55 +112,24 @@ int main(int argc, char** argv) {
       "-o plan.smt2\n"
       "  an-encode obstacles.csv --start 1,1 --goal 9,9 --steps 8 --max-step 1.5 --inflate 0.2 "
       "--encoding nra-paper | z3 -in\n");
-  auto& app = tool.app();
-  std::string obstacles_path, start_text, goal_text, bounds_text = "auto", output = "-";
-  autonav::smt::EncodeOptions options;
-  bool prune = false, no_prune = false;
-  app.add_option("obstacles", obstacles_path, "Obstacle CSV (id,xmin,ymin,xmax,ymax); - for stdin")
-      ->required();
-  app.add_option("--start", start_text, "Start X,Y in metres")->required();
-  app.add_option("--goal", goal_text, "Goal X,Y in metres")->required();
-  app.add_option("--steps", options.steps, "Number of moves M (way-points 0..M)")->required();
-  app.add_option("--max-step", options.max_step, "Each move is shorter than this per axis (m)")
-      ->required();
-  app.add_option("--inflate", options.inflate, "Robot radius R in metres")->required();
-  app.add_option("--margin", options.margin, "Extra clearance beyond --inflate (m)")
-      ->capture_default_str();
-  app.add_option("--bounds", bounds_text,
-                 "Map extent: auto (the CSV's '# bounds=', else a box around obstacles, start and "
-                 "goal) or x0,y0,x1,y1")
-      ->capture_default_str();
-  app.add_option("--encoding", options.encoding, EncodingHelp())->capture_default_str();
-  app.add_flag("--prune", prune,
-               "Leave out (segment, obstacle) pairs that reachability rules out (exact; default "
-               "for lra-faces)");
-  app.add_flag("--no-prune", no_prune, "Constrain every pair (default for nra-paper)");
-  app.add_option("-o,--output", output, "Formula file; - for stdout")->capture_default_str();
+  Flags flags;
+  flags.Register(tool.app());
 
   return tool.Run(argc, argv, [&] {
-    options.start = autonav::app::ParsePoint(start_text, "--start");
-    options.goal = autonav::app::ParsePoint(goal_text, "--goal");
-    options.bounds = ParseBounds(bounds_text);
-    if (prune && no_prune) throw autonav::core::UsageError("--prune and --no-prune conflict");
-    if (prune || no_prune) options.prune = prune;
-    autonav::smt::MakeEncoder(options.encoding);  // an unknown name fails before reading input
-    autonav::io::InputFile in(obstacles_path);
+    autonav::smt::EncodeOptions options = flags.Resolve();
+    autonav::io::InputFile in(flags.obstacles_path);
     autonav::core::Obstacles obstacles = autonav::io::ReadObstacles(in.stream(), in.name());
     autonav::smt::EncodeResult result = autonav::smt::Encode(options, obstacles, in.name());
 
-    autonav::io::OutputFile out(output);
+    autonav::io::OutputFile out(flags.output);
     autonav::io::WriteSmtLib(out.stream(), result.formula);
     out.Commit();
     for (const std::string& w : result.warnings) tool.Warn(w);
     autonav::core::Stats stats;
     autonav::smt::AddEncodeStats(result, &stats);
     tool.WriteStats(stats);
-    const auto& c = result.counts;
-    tool.Info(options.encoding + " (" + result.formula.logic + "): " + std::to_string(c.variables) +
-              " variables, " + std::to_string(c.assertions) + " assertions, " +
-              std::to_string(c.atoms) + " atoms; " + std::to_string(result.problem.pairs.size()) +
-              " of " + std::to_string(result.problem.pair_total()) + " (segment, obstacle) pairs" +
-              (result.problem.pruned ? " after pruning" : "") + " -> " + output);
+    if (tool.verbose()) tool.Info(BoundsLine(result.problem));
+    tool.Info(Summary(result, flags.output));
     return ExitCode::kSuccess;
   });
 }
