@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <cstdio>
 #include <sstream>
 
 #include "autonav/core/error.h"
+#include "autonav/io/files.h"
 #include "autonav/io/map_io.h"
 #include "autonav/io/movingai.h"
 #include "autonav/io/obstacles_csv.h"
@@ -138,6 +142,38 @@ TEST(PlanCsvTest, RoundTripAndOrder) {
             "p.csv:3: way-point index 2 out of order: expected 1");
   std::istringstream none("i,x,y\n");
   EXPECT_EQ(ErrorOf([&] { ReadPlan(none, "p.csv"); }), "p.csv:1: plan has no way-points");
+}
+
+}  // namespace
+}  // namespace autonav::io
+
+namespace autonav::io {
+namespace {
+
+TEST(OutputFileTest, AppearsOnlyOnCommit) {
+  std::string path = testing::TempDir() + "/autonav_output_test.txt";
+  std::remove(path.c_str());
+  {
+    OutputFile out(path);
+    out.stream() << "partial";
+  }  // destroyed uncommitted: nothing may remain
+  EXPECT_EQ(ErrorOf([&] { ReadAll(path); }).find("cannot open"), path.size() + 2);
+  {
+    OutputFile out(path);
+    out.stream() << "whole";
+    out.Commit();
+  }
+  EXPECT_EQ(ReadAll(path), "whole");
+  std::remove(path.c_str());
+}
+
+TEST(OutputFileTest, DevicesAreWrittenInPlace) {
+  OutputFile out("/dev/null");
+  out.stream() << "discarded";
+  out.Commit();
+  struct stat st;
+  ASSERT_EQ(stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));  // not replaced by a regular file
 }
 
 }  // namespace

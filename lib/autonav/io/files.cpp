@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/io/files.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -26,6 +27,14 @@ InputFile::InputFile(const std::string& path) : name_(path == "-" ? "<stdin>" : 
 OutputFile::OutputFile(const std::string& path) : path_(path) {
   if (path == "-") {
     stream_ = &std::cout;
+    return;
+  }
+  struct stat st;
+  if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    // A device or pipe (/dev/null, a fifo) is written in place: renaming over it would replace it.
+    file_.open(path, std::ios::binary);
+    if (!file_) throw core::IoError(path, std::string("cannot write: ") + std::strerror(errno));
+    stream_ = &file_;
     return;
   }
   std::vector<char> name(path.begin(), path.end());

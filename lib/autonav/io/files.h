@@ -23,7 +23,8 @@ class InputFile {
 
 // An output that appears whole or not at all: the data goes to a temporary file beside `path`,
 // and Commit() renames it into place. Destroying an uncommitted OutputFile removes the temporary,
-// so an error never leaves a partial file. "-" writes to stdout.
+// so an error never leaves a partial file. "-" writes to stdout; an existing non-regular file
+// (a device such as /dev/null, or a fifo) is written in place.
 class OutputFile {
  public:
   explicit OutputFile(const std::string& path);
