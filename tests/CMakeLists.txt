@@ -13,6 +13,7 @@ autonav_unit_test(core_test)
 autonav_unit_test(io_test)
 autonav_unit_test(check_test)
 autonav_unit_test(smt_encode_test)
+autonav_unit_test(smt_response_test)
 
 # Golden cases: every folder under golden/cases runs the real binaries and diffs their output.
 file(GLOB golden_cases RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/golden/cases

@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/io/rational_poly.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include "autonav/io/rational.h"
+
+namespace autonav::io {
+
+RationalPoly::RationalPoly(std::vector<mpq_class> coefficients) : c_(std::move(coefficients)) {
+  Trim();
+}
+
+RationalPoly RationalPoly::Constant(const mpq_class& c) { return RationalPoly({c}); }
+
+RationalPoly RationalPoly::X() { return RationalPoly({mpq_class(0), mpq_class(1)}); }
+
+void RationalPoly::Trim() {
+  while (!c_.empty() && c_.back() == 0) c_.pop_back();
+}
+
+RationalPoly RationalPoly::operator+(const RationalPoly& o) const {
+  std::vector<mpq_class> r(std::max(c_.size(), o.c_.size()));
+  for (size_t i = 0; i < c_.size(); ++i) r[i] += c_[i];
+  for (size_t i = 0; i < o.c_.size(); ++i) r[i] += o.c_[i];
+  return RationalPoly(std::move(r));
+}
+
+RationalPoly RationalPoly::operator-(const RationalPoly& o) const { return *this + o.Scaled(-1); }
+
+RationalPoly RationalPoly::operator*(const RationalPoly& o) const {
+  if (IsZero() || o.IsZero()) return {};
+  std::vector<mpq_class> r(c_.size() + o.c_.size() - 1);
+  for (size_t i = 0; i < c_.size(); ++i) {
+    for (size_t j = 0; j < o.c_.size(); ++j) r[i + j] += c_[i] * o.c_[j];
+  }
+  return RationalPoly(std::move(r));
+}
+
+RationalPoly RationalPoly::Scaled(const mpq_class& k) const {
+  std::vector<mpq_class> r = c_;
+  for (auto& c : r) c *= k;
+  return RationalPoly(std::move(r));
+}
+
+RationalPoly RationalPoly::Pow(int exponent) const {
+  RationalPoly r = Constant(1);
+  for (int i = 0; i < exponent; ++i) r = r * *this;
+  return r;
+}
+
+RationalPoly RationalPoly::Derivative() const {
+  std::vector<mpq_class> r;
+  for (size_t i = 1; i < c_.size(); ++i) r.push_back(c_[i] * static_cast<unsigned long>(i));
+  return RationalPoly(std::move(r));
+}
+
+void RationalPoly::DivMod(const RationalPoly& d, RationalPoly* quotient,
+                          RationalPoly* remainder) const {
+  if (d.IsZero()) throw std::invalid_argument("polynomial division by zero");
+  std::vector<mpq_class> q(std::max(0, degree() - d.degree() + 1));
+  std::vector<mpq_class> r = c_;
+  for (int k = degree() - d.degree(); k >= 0; --k) {
+    mpq_class f = r[k + d.degree()] / d.c_.back();
+    q[k] = f;
+    for (int i = 0; i <= d.degree(); ++i) r[k + i] -= f * d.c_[i];
+  }
+  *quotient = RationalPoly(std::move(q));
+  *remainder = RationalPoly(std::move(r));
+}
+
+mpq_class RationalPoly::Evaluate(const mpq_class& x) const {
+  mpq_class v = 0;
+  for (size_t i = c_.size(); i-- > 0;) v = v * x + c_[i];
+  return v;
+}
+
+int RationalPoly::SignAt(const mpq_class& x) const { return sgn(Evaluate(x)); }
+
+namespace {
+
+// `p` divided by its positive leading-coefficient magnitude: Sturm sign counts are unchanged
+// and the coefficients stay small.
+RationalPoly Normalized(const RationalPoly& p) {
+  if (p.IsZero()) return p;
+  return p.Scaled(1 / mpq_class(abs(p.coefficients().back())));
+}
+
+RationalPoly Gcd(RationalPoly a, RationalPoly b) {
+  while (!b.IsZero()) {
+    RationalPoly q, r;
+    a.DivMod(b, &q, &r);
+    a = std::move(b);
+    b = Normalized(r);
+  }
+  return Normalized(a);
+}
+
+// The Sturm sequence of the square-free part of a non-constant polynomial: p0, p0', then
+// negated remainders. For any x, V(x) = sign changes along the sequence at x (zeros skipped),
+// and the number of distinct roots in (a, b] is V(a) - V(b) (also when a or b is a root).
+class SturmSequence {
+ public:
+  explicit SturmSequence(const RationalPoly& p) {
+    RationalPoly quotient, rest;
+    p.DivMod(Gcd(p, p.Derivative()), &quotient, &rest);
+    seq_.push_back(Normalized(quotient));
+    seq_.push_back(Normalized(seq_[0].Derivative()));
+    while (seq_.back().degree() > 0) {
+      RationalPoly q, r;
+      seq_[seq_.size() - 2].DivMod(seq_.back(), &q, &r);
+      if (r.IsZero()) break;
+      seq_.push_back(Normalized(r.Scaled(-1)));
+    }
+    // Cauchy bound rounded up to a power of two: every root lies strictly inside (-B, B).
+    const auto& c = seq_[0].coefficients();
+    mpq_class largest = 0;
+    for (size_t i = 0; i + 1 < c.size(); ++i) {
+      largest = std::max(largest, mpq_class(abs(c[i] / c.back())));
+    }
+    mpq_class bound = 1 + largest;
+    bound_ = 1;
+    while (bound_ <= bound) bound_ *= 2;
+  }
+
+  const RationalPoly& squarefree() const { return seq_[0]; }
+  const mpq_class& bound() const { return bound_; }
+
+  int Variations(const mpq_class& x) const {
+    int changes = 0, last = 0;
+    for (const auto& s : seq_) {
+      int sign = s.SignAt(x);
+      if (sign == 0) continue;
+      if (last != 0 && sign != last) ++changes;
+      last = sign;
+    }
+    return changes;
+  }
+  // Distinct roots in (a, b].
+  int Count(const mpq_class& a, const mpq_class& b) const { return Variations(a) - Variations(b); }
+
+  // Narrows (lo, hi], which holds exactly one root, until it is below the target width, and
+  // returns the root (exactly when a midpoint hits it).
+  mpq_class Refine(mpq_class lo, mpq_class hi) const {
+    if (squarefree().SignAt(hi) == 0) return hi;
+    if (lo < 0 && hi > 0 && squarefree().SignAt(0) == 0) return 0;
+    for (int iteration = 0; iteration < 20000; ++iteration) {
+      mpq_class width = hi - lo;
+      mpq_class scale = std::max(mpq_class(abs(lo)), mpq_class(abs(hi)));
+      if ((lo >= 0 || hi <= 0) && width * kTwoPow64 <= scale) break;
+      mpq_class mid = (lo + hi) / 2;
+      if (squarefree().SignAt(mid) == 0) return mid;
+      if (Count(lo, mid) == 1) {
+        hi = mid;
+      } else {
+        lo = mid;
+      }
+    }
+    return (lo + hi) / 2;
+  }
+
+ private:
+  static inline const mpq_class kTwoPow64 = mpq_class(mpz_class(1) << 64);
+  std::vector<RationalPoly> seq_;
+  mpq_class bound_;
+};
+
+}  // namespace
+
+int CountRealRoots(const RationalPoly& p) {
+  if (p.degree() < 1) return 0;
+  SturmSequence s(p);
+  return s.Count(-s.bound(), s.bound());
+}
+
+std::optional<mpq_class> RealRoot(const RationalPoly& p, int k) {
+  if (p.degree() < 1 || k < 1) return std::nullopt;
+  SturmSequence s(p);
+  mpq_class lo = -s.bound(), hi = s.bound();
+  if (s.Count(lo, hi) < k) return std::nullopt;
+  // Invariant: fewer than k roots are <= lo, at least k are <= hi.
+  while (s.Count(lo, hi) > 1 || s.Count(-s.bound(), lo) != k - 1) {
+    mpq_class mid = (lo + hi) / 2;
+    if (s.Count(-s.bound(), mid) >= k) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  return s.Refine(lo, hi);
+}
+
+std::optional<mpq_class> RootInInterval(const RationalPoly& p, const mpq_class& lo, bool lo_open,
+                                        const mpq_class& hi, bool hi_open) {
+  if (p.degree() < 1 || hi < lo) return std::nullopt;
+  SturmSequence s(p);
+  bool lo_root = s.squarefree().SignAt(lo) == 0;
+  bool hi_root = s.squarefree().SignAt(hi) == 0;
+  int count = s.Count(lo, hi) + (lo_root && !lo_open ? 1 : 0) - (hi_root && hi_open ? 1 : 0);
+  if (lo == hi) count = lo_root && !lo_open && !hi_open ? 1 : 0;
+  if (count != 1) return std::nullopt;
+  if (lo_root && !lo_open) return lo;
+  return s.Refine(lo, hi);
+}
+
+namespace {
+
+// libpoly's printing of a univariate integer polynomial: monomials from the highest degree,
+// joined by " + ", negative coefficients in parentheses: "1*x^2 + (-2)", "(-3)*x^3 + 1*x + 1".
+bool ParseLibpolyPoly(const std::string& text, RationalPoly* out) {
+  RationalPoly sum;
+  std::string term;
+  std::istringstream terms(text);
+  while (std::getline(terms, term, '+')) {
+    std::string t;
+    for (char c : term) {
+      if (c != ' ' && c != '(' && c != ')') t += c;
+    }
+    size_t star = t.find('*');
+    std::string power = star == std::string::npos ? "" : t.substr(star + 1);
+    mpq_class c;
+    if (!ParseRational(t.substr(0, star), &c)) return false;
+    int degree = 0;
+    if (power == "x") {
+      degree = 1;
+    } else if (power.rfind("x^", 0) == 0 && power.size() > 2 && power.size() < 6 &&
+               power.find_first_not_of("0123456789", 2) == std::string::npos) {
+      degree = std::stoi(power.substr(2));
+    } else if (!power.empty()) {
+      return false;
+    }
+    sum = sum + RationalPoly::X().Pow(degree).Scaled(c);
+  }
+  *out = sum;
+  return !sum.IsZero();
+}
+
+std::string Trim(const std::string& s) {
+  size_t b = s.find_first_not_of(' ');
+  return b == std::string::npos ? "" : s.substr(b, s.find_last_not_of(' ') + 1 - b);
+}
+
+}  // namespace
+
+LibpolyRoot ParseLibpolyRoot(const std::string& payload, mpq_class* root) {
+  std::string s = Trim(payload);
+  size_t open = s.find_last_of("([");
+  if (open == std::string::npos || open == 0) return LibpolyRoot::kMalformed;
+  size_t comma = s.find_last_not_of(' ', open - 1);
+  RationalPoly poly;
+  if (comma == std::string::npos || s[comma] != ',' ||
+      !ParseLibpolyPoly(s.substr(0, comma), &poly)) {
+    return LibpolyRoot::kMalformed;
+  }
+  char close = s.back();
+  std::string interval = s.substr(open + 1, s.size() - open - 2);
+  size_t mid = interval.find(',');
+  mpq_class lo, hi;
+  if ((close != ')' && close != ']') || !ParseRational(Trim(interval.substr(0, mid)), &lo) ||
+      !ParseRational(Trim(mid == std::string::npos ? interval : interval.substr(mid + 1)), &hi)) {
+    return LibpolyRoot::kMalformed;
+  }
+  auto found = RootInInterval(poly, lo, s[open] == '(', hi, close == ')');
+  if (!found) return LibpolyRoot::kNotOneRoot;
+  *root = *found;
+  return LibpolyRoot::kRoot;
+}
+
+}  // namespace autonav::io

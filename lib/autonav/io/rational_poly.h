@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <gmpxx.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace autonav::io {
+
+// A univariate polynomial with exact rational coefficients, as solvers use them to name
+// algebraic numbers: z3's `(root-obj (+ (^ x 2) (- 2)) 1)` is the first real root of x^2 - 2,
+// cvc5's `(_ real_algebraic_number <1*x^2 + (-2), (-3/2, -5/4)>)` its root in that interval.
+// coefficients()[i] multiplies x^i; the list never ends in a zero (the zero polynomial is empty).
+class RationalPoly {
+ public:
+  RationalPoly() = default;
+  explicit RationalPoly(std::vector<mpq_class> coefficients);
+  static RationalPoly Constant(const mpq_class& c);
+  static RationalPoly X();
+
+  const std::vector<mpq_class>& coefficients() const { return c_; }
+  int degree() const { return static_cast<int>(c_.size()) - 1; }  // -1 for zero
+  bool IsZero() const { return c_.empty(); }
+
+  RationalPoly operator+(const RationalPoly& o) const;
+  RationalPoly operator-(const RationalPoly& o) const;
+  RationalPoly operator*(const RationalPoly& o) const;
+  RationalPoly Scaled(const mpq_class& k) const;
+  RationalPoly Pow(int exponent) const;
+  RationalPoly Derivative() const;
+  // Quotient and remainder of division by a non-zero `d`.
+  void DivMod(const RationalPoly& d, RationalPoly* quotient, RationalPoly* remainder) const;
+
+  mpq_class Evaluate(const mpq_class& x) const;
+  int SignAt(const mpq_class& x) const;
+
+ private:
+  void Trim();
+  std::vector<mpq_class> c_;
+};
+
+// How close a root approximation gets: the returned rational lies within a relative 2^-64 of
+// the true root (far below the 1e-15 a double can show), or is the root exactly when the
+// bisection meets it.
+//
+// The k-th (1-based, increasing) distinct real root of `p`, isolated exactly with a Sturm
+// sequence; nullopt when `p` has fewer than k real roots (or is constant).
+std::optional<mpq_class> RealRoot(const RationalPoly& p, int k);
+
+// The only root of `p` in the interval from `lo` to `hi` (each end open or closed); nullopt
+// when the interval holds no root or more than one.
+std::optional<mpq_class> RootInInterval(const RationalPoly& p, const mpq_class& lo, bool lo_open,
+                                        const mpq_class& hi, bool hi_open);
+
+// cvc5's algebraic numbers as libpoly prints them, the payload of
+// `(_ real_algebraic_number <1*x^2 + (-2), (-3/2, -5/4)>)` between the angle brackets: an
+// integer polynomial and an interval ("(lo, hi)", '[' or ']' for a closed end, "[q]" a point)
+// that holds exactly one of its roots.
+enum class LibpolyRoot { kRoot, kMalformed, kNotOneRoot };
+LibpolyRoot ParseLibpolyRoot(const std::string& payload, mpq_class* root);
+
+// Number of distinct real roots of `p` (0 for a constant).
+int CountRealRoots(const RationalPoly& p);
+
+}  // namespace autonav::io
