@@ -1,3 +1,5 @@
 # SPDX-License-Identifier: MIT
 autonav_tool(an-check)
+autonav_tool(an-analyze)
 autonav_tool(an-encode)
+autonav_tool(an-render)

@@ -1,0 +1,3 @@
+image: ../door.pgm
+origin: [0, 0, 0]
+negate: 0

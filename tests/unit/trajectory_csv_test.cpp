@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "autonav/core/error.h"
+#include "autonav/io/trajectory_csv.h"
+
+namespace autonav::io {
+namespace {
+
+TEST(TrajectoryCsvTest, ReadsAnyColumnOrderAndCovariances) {
+  std::istringstream in(
+      "# from an-localize\nx,y,theta,t,cov_xx,cov_xy,cov_yy,cov_tt\n1,2,0.5,0,0.01,0,0.02,0.001\n"
+      "1.5,2,0.25,0.5,0.01,0,0.02,0.001\n");
+  core::Trajectory t = ReadTrajectory(in, "poses.csv");
+  ASSERT_EQ(t.poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(t.poses[1].t, 0.5);
+  EXPECT_DOUBLE_EQ(t.poses[1].x, 1.5);
+  EXPECT_DOUBLE_EQ(t.poses[1].theta, 0.25);
+  ASSERT_EQ(t.covariances.size(), 2u);
+  EXPECT_DOUBLE_EQ(t.covariances[0].yy, 0.02);
+}
+
+TEST(TrajectoryCsvTest, RoundTrip) {
+  core::Trajectory t;
+  t.poses = {{0, 1, 2, 0.1}, {0.25, 1.125, 2, -3.14159}};
+  std::stringstream s;
+  WriteTrajectory(s, t);
+  EXPECT_EQ(s.str(), "t,x,y,theta\n0,1,2,0.1\n0.25,1.125,2,-3.14159\n");
+  core::Trajectory back = ReadTrajectory(s, "t.csv");
+  ASSERT_EQ(back.poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(back.poses[1].theta, -3.14159);
+  EXPECT_TRUE(back.covariances.empty());
+}
+
+TEST(TrajectoryCsvTest, ErrorsNameFileAndLine) {
+  std::istringstream missing("t,x,y\n0,1,2\n");
+  try {
+    ReadTrajectory(missing, "a.csv");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "a.csv:1: missing column 'theta' in header");
+  }
+  std::istringstream backwards("t,x,y,theta\n1,0,0,0\n0.5,0,0,0\n");
+  try {
+    ReadTrajectory(backwards, "b.csv");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "b.csv:3: time 0.5 is earlier than the previous pose's");
+  }
+}
+
+}  // namespace
+}  // namespace autonav::io
