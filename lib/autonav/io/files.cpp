@@ -42,6 +42,10 @@ OutputFile::OutputFile(const std::string& path) : path_(path) {
   name.insert(name.end(), suffix, suffix + sizeof suffix);
   int fd = mkstemp(name.data());
   if (fd < 0) throw core::IoError(path, std::string("cannot create: ") + std::strerror(errno));
+  // mkstemp creates the file 0600; an output gets the permissions a plain create would give.
+  mode_t mask = umask(0);
+  umask(mask);
+  fchmod(fd, 0666 & ~mask);
   close(fd);
   temp_path_ = name.data();
   file_.open(temp_path_, std::ios::binary | std::ios::trunc);
