@@ -7,9 +7,9 @@
 set -euo pipefail
 out=${1:-out/pipeline}
 map=${2:-maps/environment-1.yaml}
-start=${3:-1.5,1.5}
-goal=${4:-8.5,8.5}
-steps=${5:-12}
+start=${3:-1,1}
+goal=${4:-9,9}
+steps=${5:-8}
 max_step=${6:-2}
 inflate=${7:-0.2}
 mkdir -p "$out"
