@@ -17,6 +17,7 @@ autonav_unit_test(render_test)
 autonav_unit_test(trajectory_csv_test)
 autonav_unit_test(smt_encode_test)
 autonav_unit_test(smt_response_test)
+autonav_unit_test(smt_solve_test)
 
 # Golden cases: every folder under golden/cases runs the real binaries and diffs their output.
 file(GLOB golden_cases RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/golden/cases

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// an-extract: turns a solver's response to an autonav formula into a plan CSV.
+#include <iostream>
+
+#include "autonav/app/tool.h"
+#include "autonav/io/files.h"
+#include "autonav/io/formula_header.h"
+#include "autonav/io/obstacles_csv.h"
+#include "autonav/io/smt_response.h"
+#include "autonav/smt/extract.h"
+
+using autonav::core::ExitCode;
+namespace smt = autonav::smt;
+
+int main(int argc, char** argv) {
+  autonav::app::Tool tool(
+      "an-extract",
+      "Read the way-points x_0 y_0 ... x_M y_M from a solver's response to a formula written by\n"
+      "an-encode (M comes from the formula's '; autonav:' header) and write them as a plan:\n"
+      "start first, goal last, the repeated goal way-points dropped. Values may be decimals,\n"
+      "fractions, z3 root-obj or cvc5 real_algebraic_number; they are read exactly and rounded\n"
+      "to the nearest double last.",
+      "  an-extract plan.smt2 response.txt -o plan.csv\n"
+      "  z3 plan.smt2 | an-extract plan.smt2 - -o plan.csv\n",
+      "unsat: no path exists with the formula's number of steps",
+      "the solver answered unknown: there is no plan");
+  auto& app = tool.app();
+  std::string formula_path, response_path, output_path = "-";
+  app.add_option("formula", formula_path, "The formula the solver answered")->required();
+  app.add_option("response", response_path, "The solver's output; - for stdin")->required();
+  app.add_option("-o,--output", output_path, "Plan CSV (i,x,y); - for stdout")
+      ->capture_default_str();
+
+  return tool.Run(argc, argv, [&] {
+    if (formula_path == "-" && response_path == "-") {
+      throw autonav::core::UsageError("the formula and the response cannot both be stdin");
+    }
+    autonav::io::InputFile formula(formula_path);
+    autonav::io::FormulaHeader header =
+        autonav::io::ReadFormulaHeader(formula.stream(), formula.name());
+    autonav::io::InputFile response_file(response_path);
+    autonav::io::SmtResponse response =
+        autonav::io::ReadSmtResponse(response_file.stream(), response_file.name());
+    smt::ExtractResult result = smt::ExtractPlan(header, response, response_file.name());
+
+    autonav::core::Stats stats;
+    stats.Set("answer", std::string(autonav::io::AnswerName(response.answer)));
+    stats.Set("steps", static_cast<long long>(header.steps));
+    stats.Set("waypoints", static_cast<long long>(result.plan.points.size()));
+    stats.Set("dropped", static_cast<long long>(result.dropped));
+    stats.Set("algebraic", result.algebraic);
+    tool.WriteStats(stats);
+    if (result.status == smt::ExtractStatus::kUnknown) {
+      throw autonav::core::SolverError(response_file.name() +
+                                       ": the solver answered unknown: there is no plan");
+    }
+    if (result.status == smt::ExtractStatus::kUnsat) {
+      std::cerr << "an-extract: unsat: no path exists with " << header.steps << " steps\n";
+      return ExitCode::kNegative;
+    }
+    autonav::io::OutputFile out(output_path);
+    autonav::io::WritePlan(out.stream(), result.plan);
+    out.Commit();
+    tool.Info(std::to_string(result.plan.points.size()) + " way-points (" +
+              std::to_string(result.dropped) + " repeated dropped" +
+              (result.algebraic ? ", irrational coordinates rounded" : "") + ") -> " +
+              (output_path == "-" ? "stdout" : output_path));
+    return ExitCode::kSuccess;
+  });
+}

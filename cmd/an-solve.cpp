@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// an-solve: runs an SMT-LIB formula on the built-in z3 or any solver command.
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "autonav/app/tool.h"
+#include "autonav/core/format.h"
+#include "autonav/io/files.h"
+#include "autonav/io/formula_header.h"
+#include "autonav/smt/solver.h"
+
+using autonav::core::ExitCode;
+namespace smt = autonav::smt;
+
+namespace {
+
+// M from the formula's `; autonav:` header, when it has a valid one.
+std::optional<int> Steps(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  try {
+    return autonav::io::ReadFormulaHeader(in, name).steps;
+  } catch (const autonav::core::InputError&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  autonav::app::Tool tool(
+      "an-solve",
+      "Solve an SMT-LIB formula and write the solver's response (sat or unsat, then the values\n"
+      "of the way-points) for an-extract. The default solver is the built-in z3, which prints\n"
+      "exactly what a `z3 plan.smt2` process prints. Any other --solver is a command: the\n"
+      "formula's path is appended to it (or replaces a {} word; not added when the command has\n"
+      "-in), and stdin is the formula. The response file is written only for sat or unsat.",
+      "  an-solve plan.smt2 -o response.txt\n"
+      "  an-solve plan.smt2 -o response.txt --solver cvc5 --timeout 60\n"
+      "  an-solve plan.smt2 --solver 'z3 -in' | an-extract plan.smt2 - -o plan.csv\n",
+      "unsat: no path exists with the formula's number of steps",
+      "the solver answered unknown, timed out, crashed or printed no answer");
+  auto& app = tool.app();
+  std::string formula_path, output_path = "-";
+  smt::SolveOptions options;
+  app.add_option("formula", formula_path, "SMT-LIB formula (from an-encode); - for stdin")
+      ->required();
+  app.add_option("-o,--output", output_path, "Response file; - for stdout")->capture_default_str();
+  app.add_option("--solver", options.solver,
+                 "z3 (built-in), or a solver command such as 'z3 -in', cvc5, 'yices-smt2 {}'")
+      ->capture_default_str();
+  app.add_option("--timeout", options.timeout, "Time limit in seconds; 0 for none")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+
+  return tool.Run(argc, argv, [&] {
+    std::string text = autonav::io::ReadAll(formula_path);
+    std::string name = formula_path == "-" ? "<stdin>" : formula_path;
+    smt::SolveResult result = smt::Solve(options, formula_path, text);
+
+    autonav::core::Stats stats;
+    stats.Set("solver", result.solver);
+    stats.Set("answer", std::string(smt::StatusName(result.status)));
+    stats.Set("seconds", result.seconds);
+    stats.Set("timeout", options.timeout);
+    tool.WriteStats(stats);
+    switch (result.status) {
+      case smt::SolveStatus::kSat:
+      case smt::SolveStatus::kUnsat:
+        break;
+      case smt::SolveStatus::kFormulaError:
+        throw autonav::core::InputError(name, 0, result.message);
+      case smt::SolveStatus::kNotFound:
+        throw autonav::core::UsageError(result.message);
+      case smt::SolveStatus::kUnknown:
+      case smt::SolveStatus::kTimeout:
+      case smt::SolveStatus::kCrash:
+        throw autonav::core::SolverError(result.message);
+    }
+    autonav::io::OutputFile out(output_path);
+    out.stream() << result.response;
+    out.Commit();
+    if (tool.verbose()) {
+      tool.Info(result.solver + ": " + autonav::core::FormatFixed(result.seconds, 3) + " s");
+    }
+    if (result.status == smt::SolveStatus::kUnsat) {
+      std::optional<int> steps = Steps(text, name);
+      std::cerr << "an-solve: unsat: no path exists"
+                << (steps ? " with " + std::to_string(*steps) + " steps" : "") << "\n";
+      return ExitCode::kNegative;
+    }
+    tool.Info("sat (" + result.solver + ") -> " + (output_path == "-" ? "stdout" : output_path));
+    return ExitCode::kSuccess;
+  });
+}

@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: MIT
+// The built-in z3 back-end: the formula text goes through z3's SMT-LIB front end in this
+// process (Z3_eval_smtlib2_string), so the output is what the z3 executable prints.
+//
+// One difference has to be undone for that. Through the API, z3 4.8.12 creates the solver
+// before it reads `(set-logic ...)` and never recreates it, so the logic is ignored: a QF_LRA
+// formula of difference constraints gets z3's difference-logic set-up instead of the QF_LRA
+// tactic, and a different (equally valid) model. Measured on 39 an-encode formulas: 23 models
+// differed from `z3 file.smt2`. Setting the global parameter tactic.default_tactic to the
+// tactic the executable picks for that logic, with the logic passed on to the SMT core,
+// makes all 39 byte-identical (tests/unit/smt_solve_test.cpp checks it).
+#include <z3.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "autonav/smt/solver.h"
+
+namespace autonav::smt {
+namespace {
+
+// Owns one Z3 context; a fresh one per run, so no state leaks from one formula to the next.
+class Z3Context {
+ public:
+  Z3Context() {
+    Z3_config config = Z3_mk_config();
+    context_ = Z3_mk_context(config);
+    Z3_del_config(config);
+    // Errors are reported in the output text, as the executable prints them; without a
+    // handler z3 would abort the process on some of them.
+    Z3_set_error_handler(context_, nullptr);
+  }
+  ~Z3Context() { Z3_del_context(context_); }
+  Z3Context(const Z3Context&) = delete;
+  Z3Context& operator=(const Z3Context&) = delete;
+
+  Z3_context get() const { return context_; }
+
+ private:
+  Z3_context context_;
+};
+
+// Calls Z3_interrupt on the context when `timeout` seconds pass before Stop().
+class Watchdog {
+ public:
+  Watchdog(Z3_context context, double timeout) {
+    if (timeout <= 0) return;
+    thread_ = std::thread([this, context, timeout] {
+      std::unique_lock<std::mutex> lock(mutex_);
+      auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+      if (!done_cv_.wait_until(lock, deadline, [this] { return done_; })) {
+        fired_ = true;
+        Z3_interrupt(context);
+      }
+    });
+  }
+  ~Watchdog() { Stop(); }
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+
+  // Ends the watch; true if the deadline had passed and z3 was interrupted.
+  bool Stop() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    done_cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+    return fired_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable done_cv_;
+  bool done_ = false;
+  bool fired_ = false;
+  std::thread thread_;
+};
+
+// The logic of the first `(set-logic L)` command that starts a line outside comments.
+std::string LogicOf(const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  const std::string command = "(set-logic ";
+  while (std::getline(lines, line)) {
+    size_t b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line.compare(b, command.size(), command) != 0) continue;
+    size_t start = b + command.size(), end = line.find(')', start);
+    if (end == std::string::npos) return "";
+    std::string logic = line.substr(start, end - start);
+    size_t e = logic.find_last_not_of(' ');
+    return e == std::string::npos ? "" : logic.substr(0, e + 1);
+  }
+  return "";
+}
+
+// While alive, makes z3's solver factory use the tactic that the z3 executable uses for
+// `logic` (mk_tactic_for_logic in z3 4.8.12), with the logic set, instead of the logic-less
+// default. Only the logics autonav writes, each checked against the executable.
+class LogicTactic {
+ public:
+  explicit LogicTactic(const std::string& logic) {
+    static const std::map<std::string, std::string> kTactics = {
+        {"QF_LRA", "qflra"}, {"QF_NRA", "qfnra"}, {"QF_LIA", "qflia"}, {"QF_NIA", "qfnia"}};
+    auto it = kTactics.find(logic);
+    if (it == kTactics.end()) return;
+    Z3_string old = nullptr;
+    if (Z3_global_param_get(kParam, &old) && old) previous_ = old;
+    std::string tactic = "(using-params " + it->second + " :logic " + logic + ")";
+    Z3_global_param_set(kParam, tactic.c_str());
+    set_ = true;
+  }
+  ~LogicTactic() {
+    if (set_) Z3_global_param_set(kParam, previous_.c_str());
+  }
+  LogicTactic(const LogicTactic&) = delete;
+  LogicTactic& operator=(const LogicTactic&) = delete;
+
+ private:
+  static constexpr const char* kParam = "tactic.default_tactic";
+  std::string previous_;
+  bool set_ = false;
+};
+
+// z3's global parameters are process-wide: one built-in run at a time.
+std::mutex& RunMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+class BuiltinZ3 : public Solver {
+ public:
+  std::string name() const override { return "z3"; }
+
+  SolverRun Run(const std::string& /*path*/, const std::string& text, double timeout) override {
+    SolverRun run;
+    auto start = std::chrono::steady_clock::now();
+    std::lock_guard<std::mutex> lock(RunMutex());
+    LogicTactic logic_tactic(LogicOf(text));
+    Z3Context context;
+    Watchdog watchdog(context.get(), timeout);
+    Z3_string output = Z3_eval_smtlib2_string(context.get(), text.c_str());
+    run.output = output ? output : "";
+    if (watchdog.Stop()) run.end = SolverRun::End::kTimedOut;
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return run;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Solver> MakeBuiltinZ3() { return std::make_unique<BuiltinZ3>(); }
+
+}  // namespace autonav::smt
