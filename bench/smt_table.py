@@ -10,13 +10,15 @@ The an-* tools must be on PATH.
 """
 import argparse, json, os, statistics, subprocess, sys
 
-CONFIGS = [  # (encoding, solver label, an-solve --solver value or None for built-in)
-    ("lra-faces", "built-in z3", None),
-    ("lra-faces", "z3 process", "z3"),
-    ("lra-faces", "cvc5 process", "cvc5"),
-    ("nra-paper", "built-in z3", None),
-    ("nra-paper", "z3 process", "z3"),
-    ("nra-paper", "cvc5 process", "cvc5"),
+CONFIGS = [  # (encoding, an-encode flags, solver label, an-solve --solver value; None = built-in)
+    ("lra-faces", [], "built-in z3", None),
+    ("lra-faces", [], "z3 process", "z3"),
+    ("lra-faces", [], "cvc5 process", "cvc5"),
+    ("nra-paper", [], "built-in z3", None),
+    ("nra-paper", [], "z3 process", "z3"),
+    ("nra-paper", [], "cvc5 process", "cvc5"),
+    ("nra-paper", ["--prune"], "built-in z3", None),
+    ("nra-paper", ["--prune"], "z3 process", "z3"),
 ]
 ANSWER = {0: "sat", 1: "unsat", 2: "error", 3: "unknown/timeout"}
 
@@ -39,20 +41,21 @@ def bench_pair(pair, out, reps, timeout):
     if r.returncode:
         sys.exit(r.stderr)
     rows = []
-    for encoding, label, solver in CONFIGS:
-        formula = os.path.join(d, f"{encoding}.smt2")
-        enc_stats = os.path.join(d, f"{encoding}.encode.json")
+    for encoding, flags, label, solver in CONFIGS:
+        variant = encoding + "".join(flags).replace("--", "+")
+        formula = os.path.join(d, f"{variant}.smt2")
+        enc_stats = os.path.join(d, f"{variant}.encode.json")
         r = run(["an-encode", "-q", obstacles, "--start", start, "--goal", goal, "--steps", steps,
                  "--max-step", max_step, "--inflate", inflate, "--encoding", encoding,
-                 "--stats", enc_stats, "-o", formula])
+                 "--stats", enc_stats, "-o", formula] + flags)
         if r.returncode:
             sys.exit(r.stderr)
         es = load(enc_stats)
         tag = label.split()[0]
         times, codes = [], []
         for k in range(reps):
-            resp = os.path.join(d, f"{encoding}-{tag}.response.txt")
-            st = os.path.join(d, f"{encoding}-{tag}.solve.json")
+            resp = os.path.join(d, f"{variant}-{tag}.response.txt")
+            st = os.path.join(d, f"{variant}-{tag}.solve.json")
             cmd = ["an-solve", "-q", formula, "-o", resp, "--timeout", str(timeout), "--stats", st]
             if solver:
                 cmd += ["--solver", solver]
@@ -64,17 +67,17 @@ def bench_pair(pair, out, reps, timeout):
         code = max(set(codes), key=codes.count)
         verdict = "-"
         if code == 0:
-            plan = os.path.join(d, f"{encoding}-{tag}.plan.csv")
+            plan = os.path.join(d, f"{variant}-{tag}.plan.csv")
             run(["an-extract", "-q", formula, resp, "-o", plan])
             c = run(["an-check", "-q", map_path, plan, "--inflate", inflate, "--start", start,
                      "--goal", goal])
             verdict = "valid" if c.returncode == 0 else "COLLIDES"
         rows.append(dict(pair=name, start=start, goal=goal, steps=steps, obstacles=es["obstacles"],
-                         encoding=encoding, solver=label, variables=es["variables"],
+                         encoding=variant, solver=label, variables=es["variables"],
                          assertions=es["assertions"], atoms=es["atoms"],
                          answer=ANSWER.get(code, str(code)),
                          seconds=statistics.median(times), runs=len(times), check=verdict))
-        print(f"{name} {encoding:9} {label:12} {rows[-1]['answer']:8} "
+        print(f"{name} {variant:16} {label:12} {rows[-1]['answer']:8} "
               f"{rows[-1]['seconds']:.3f}s {verdict}", file=sys.stderr)
     return rows
 
