@@ -7,6 +7,7 @@ add_subdirectory(app)
 add_subdirectory(analyze)
 add_subdirectory(smt)
 add_subdirectory(check)
+add_subdirectory(plan)
 add_subdirectory(render)
 
 add_library(autonav INTERFACE)

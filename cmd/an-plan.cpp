@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+// an-plan: classical planners on a map, or a MovingAI benchmark scenario.
+#include <iostream>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "autonav/app/tool.h"
+#include "autonav/core/format.h"
+#include "autonav/io/files.h"
+#include "autonav/io/map_io.h"
+#include "autonav/io/movingai_scen.h"
+#include "autonav/io/obstacles_csv.h"
+#include "autonav/plan/plan.h"
+#include "autonav/plan/scenario_run.h"
+
+using autonav::core::ExitCode;
+using autonav::core::FormatFixed;
+using autonav::core::UsageError;
+
+namespace {
+
+struct Flags {
+  std::string map_path, start, goal, obstacles_path, scen_path, per_query_path;
+  std::string output = "-", unknown = "obstacle";
+  std::vector<std::string> params;
+  double tolerance = 0.01;
+  autonav::plan::PlanOptions options;
+
+  void Register(CLI::App& app) {
+    app.add_option("map", map_path, "Map YAML (or MovingAI .map); not with --scen");
+    app.add_option("--start", start, "Start X,Y in metres");
+    app.add_option("--goal", goal, "Goal X,Y in metres");
+    app.add_option("--algo", options.algo, "Planner:" + autonav::plan::PlannerHelp())
+        ->capture_default_str();
+    app.add_option("--param", params, "Planner parameter KEY=VALUE (repeatable)");
+    app.add_option("--connect", options.grid.connect,
+                   "8 (diagonals need both orthogonal neighbours free) or 4")
+        ->capture_default_str()
+        ->check(CLI::IsMember({4, 8}));
+    app.add_option("--inflate", options.grid.inflate, "Robot radius in metres")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--cell", options.grid.cell, "Map cells per node side (K x K blocks)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--unknown", unknown, "How unknown cells count: obstacle or free")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"obstacle", "free"}));
+    app.add_option("--obstacles", obstacles_path, "Obstacle CSV from an-analyze (visgraph)");
+    app.add_option("-o,--output", output, "Plan CSV (i,x,y); - for stdout")->capture_default_str();
+    app.add_option("--scen", scen_path,
+                   "Run every query of a MovingAI .scen file on its map (found beside it)");
+    app.add_option("--per-query", per_query_path, "With --scen: per-query CSV report");
+    app.add_option("--tolerance", tolerance, "With --scen: optimum tolerance")
+        ->capture_default_str();
+  }
+
+  std::vector<std::pair<std::string, std::string>> ParamPairs() const {
+    std::vector<std::pair<std::string, std::string>> pairs;
+    for (const std::string& p : params) {
+      size_t eq = p.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw UsageError("--param: expected KEY=VALUE, got '" + p + "'");
+      }
+      pairs.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+    }
+    return pairs;
+  }
+};
+
+std::string Point(autonav::core::Vec2 p) {
+  return "(" + FormatFixed(p.x) + ", " + FormatFixed(p.y) + ")";
+}
+
+ExitCode RunScenario(const autonav::app::Tool& tool, const Flags& f) {
+  if (!f.map_path.empty() || !f.start.empty() || !f.goal.empty() || !f.obstacles_path.empty() ||
+      f.options.grid.inflate != 0 || f.options.grid.cell != 1) {
+    throw UsageError(
+        "--scen runs on the raw grid of the scenario's map: no MAP, --start, --goal, "
+        "--inflate, --cell or --obstacles");
+  }
+  autonav::plan::ScenarioOptions options;
+  options.algo = f.options.algo;
+  options.params = f.ParamPairs();
+  options.connect = f.options.grid.connect;
+  options.tolerance = f.tolerance;
+  autonav::plan::ConfigurePlanner(options.algo, options.params);  // fail before reading
+  autonav::io::Scenario scenario = autonav::io::ReadMovingAiScenFile(f.scen_path);
+  std::string map_path = autonav::io::ScenarioMapPath(f.scen_path, scenario);
+  autonav::grid::Map map = autonav::io::ReadMap(map_path);
+  auto report = autonav::plan::RunScenario(options, scenario, map, map_path);
+  if (!f.per_query_path.empty()) {
+    autonav::io::OutputFile out(f.per_query_path);
+    autonav::io::WriteScenResults(out.stream(), report.results);
+    out.Commit();
+  }
+  autonav::core::Stats stats;
+  stats.Set("scenario", f.scen_path);
+  autonav::plan::AddScenarioStats(report, &stats);
+  tool.WriteStats(stats);
+  tool.Info(options.algo + " on " + f.scen_path + ": " + autonav::plan::ScenarioSummary(report));
+  return report.solved == report.queries ? ExitCode::kSuccess : ExitCode::kNegative;
+}
+
+ExitCode RunQuery(const autonav::app::Tool& tool, Flags& f) {
+  if (f.start.empty() || f.goal.empty()) throw UsageError("--start and --goal are required");
+  f.options.start = autonav::app::ParsePoint(f.start, "--start");
+  f.options.goal = autonav::app::ParsePoint(f.goal, "--goal");
+  f.options.params = f.ParamPairs();
+  f.options.grid.unknown_blocks = f.unknown == "obstacle";
+  auto planner = autonav::plan::ConfigurePlanner(f.options.algo, f.options.params);
+  if (f.map_path.empty() && !planner->uses_obstacles()) throw UsageError("a MAP is required");
+  std::optional<autonav::grid::Map> map;
+  std::optional<autonav::core::Obstacles> obstacles;
+  if (!f.map_path.empty()) map = autonav::io::ReadMap(f.map_path);
+  if (!f.obstacles_path.empty()) obstacles = autonav::io::ReadObstaclesFile(f.obstacles_path);
+  autonav::plan::Inputs inputs{map ? &*map : nullptr, obstacles ? &*obstacles : nullptr};
+  autonav::plan::RunResult run = autonav::plan::Run(f.options, inputs);
+  const autonav::plan::PlanResult& r = run.result;
+  autonav::core::Stats stats;
+  autonav::plan::AddRunStats(f.options, run, &stats);
+  tool.WriteStats(stats);
+  using autonav::plan::Status;
+  if (r.status == Status::kInvalidStart || r.status == Status::kInvalidGoal) {
+    throw UsageError(r.message);
+  }
+  if (r.status == Status::kNoPath) {
+    std::cerr << tool.name() << ": no path from " << Point(f.options.start) << " to "
+              << Point(f.options.goal) << " (robot radius " << FormatFixed(f.options.grid.inflate)
+              << " m, " << r.expansions << " nodes expanded)\n";
+    return ExitCode::kNegative;
+  }
+  autonav::io::OutputFile out(f.output);
+  autonav::io::WritePlan(out.stream(), r.plan);
+  out.Commit();
+  std::string graph = std::to_string(run.nodes) + " nodes" +
+                      (run.edges >= 0 ? ", " + std::to_string(run.edges) + " edges" : "");
+  tool.Info(f.options.algo + ": " + std::to_string(r.plan.points.size()) + " way-points, length " +
+            FormatFixed(r.length, 3) + " m, " + std::to_string(r.expansions) + " expansions (" +
+            graph + ") -> " + f.output);
+  return ExitCode::kSuccess;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  autonav::app::Tool tool(
+      "an-plan",
+      "Plan a path with a classical planner: on the grid of a map (8-connected without corner\n"
+      "cutting, the robot a disc of radius --inflate, --cell K x K cells per node) or, for\n"
+      "visgraph, among the inflated obstacle rectangles. Writes the plan's turning points as the\n"
+      "CSV an-check, an-render and an-sim take. With --scen, runs a MovingAI benchmark scenario\n"
+      "and compares every length with the published optimum.",
+      "  an-plan maps/environment-1.yaml --start 1,1 --goal 9,9 --inflate 0.2 -o plan.csv\n"
+      "  an-plan maps/environment-1.yaml --start 1,1 --goal 9,9 --inflate 0.2 --algo jps -o - |"
+      " an-check maps/environment-1.yaml - --inflate 0.2\n"
+      "  an-plan --start 1,1 --goal 9,9 --inflate 0.2 --algo visgraph --obstacles obstacles.csv\n"
+      "  an-plan --scen den011d.map.scen --algo jps --per-query den011d-jps.csv\n",
+      "no path exists (nothing is written); with --scen, some query had no path");
+  Flags flags;
+  flags.Register(tool.app());
+  return tool.Run(argc, argv, [&] {
+    return flags.scen_path.empty() ? RunQuery(tool, flags) : RunScenario(tool, flags);
+  });
+}

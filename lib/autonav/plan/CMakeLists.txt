@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: MIT
+autonav_module(plan
+  SOURCES clearance.cpp grid_graph.cpp bit_rows.cpp path.cpp planner.cpp grid_planners.cpp
+          jps_planner.cpp theta_star_planner.cpp visibility_graph_planner.cpp plan.cpp
+          scenario_run.cpp
+  DEPS autonav_io)

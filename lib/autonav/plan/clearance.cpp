@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/plan/clearance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "autonav/plan/segment_cells.h"
+
+namespace autonav::plan {
+namespace {
+
+// Ties are settled against the robot: a distance must exceed the radius by this many cells, so
+// that an-check, which recomputes every distance in its own floating-point order, agrees.
+constexpr double kTieCells = 1e-9;
+
+// Squared distance, in cells, along one axis from a cell centre to a cell square n cells away.
+inline float AxisTerm(int n) { return n == 0 ? 0.0f : (n - 0.5f) * (n - 0.5f); }
+
+double PointRectDistance(core::Vec2 p, const core::Rect& r) {
+  double dx = std::max({r.xmin - p.x, 0.0, p.x - r.xmax});
+  double dy = std::max({r.ymin - p.y, 0.0, p.y - r.ymax});
+  return std::hypot(dx, dy);
+}
+
+}  // namespace
+
+Clearance::Clearance(const grid::Map& map, bool unknown_blocks, double cap)
+    : map_(map),
+      cap_(std::max(cap, 0.0)),
+      cap_cells_(static_cast<int>(std::ceil(cap_ / map.resolution())) + 1),
+      blocked_(static_cast<size_t>(map.CellCount())),
+      dist2_(static_cast<size_t>(map.CellCount())) {
+  const auto& cells = map.cells();
+  for (size_t k = 0; k < cells.size(); ++k) {
+    blocked_[k] =
+        cells[k] == grid::Cell::kOccupied || (unknown_blocks && cells[k] == grid::Cell::kUnknown);
+  }
+  Compute();
+}
+
+void Clearance::Compute() {
+  const int w = map_.width(), h = map_.height(), c = cap_cells_;
+  // Row pass: column distance to the nearest blocked cell of the same row, capped at c + 1.
+  // The nearest blocked columns on either side are kept for the segment tests.
+  left_.resize(static_cast<size_t>(w) * h);
+  right_.resize(static_cast<size_t>(w) * h);
+  std::vector<int> row_dist(static_cast<size_t>(w) * h);
+  for (int j = 0; j < h; ++j) {
+    const size_t row = static_cast<size_t>(j) * w;
+    const uint8_t* b = &blocked_[row];
+    int last = -1;
+    for (int i = 0; i < w; ++i) left_[row + i] = last = b[i] ? i : last;
+    last = w;
+    for (int i = w - 1; i >= 0; --i) right_[row + i] = last = b[i] ? i : last;
+    for (int i = 0; i < w; ++i) {
+      int d = std::min(left_[row + i] < 0 ? c + 1 : i - left_[row + i],
+                       right_[row + i] >= w ? c + 1 : right_[row + i] - i);
+      row_dist[row + i] = std::min(d, c + 1);
+    }
+  }
+  // Column pass: the nearest square is in some row l within the cap; its distance splits into
+  // the row offset and that row's column distance because squares are axis-aligned.
+  const float cap2 = static_cast<float>((cap_ / map_.resolution()) * (cap_ / map_.resolution()));
+  for (int j = 0; j < h; ++j) {
+    const int l0 = std::max(0, j - c), l1 = std::min(h - 1, j + c);
+    for (int i = 0; i < w; ++i) {
+      float best = std::numeric_limits<float>::infinity();
+      for (int l = l0; l <= l1; ++l) {
+        best = std::min(
+            best, AxisTerm(row_dist[static_cast<size_t>(l) * w + i]) + AxisTerm(std::abs(l - j)));
+      }
+      dist2_[Index(i, j)] = std::min(best, cap2);
+    }
+  }
+}
+
+double Clearance::At(int i, int j) const {
+  return std::min(std::sqrt(static_cast<double>(dist2_[Index(i, j)])) * map_.resolution(), cap_);
+}
+
+bool Clearance::CentreClear(int i, int j, double r) const {
+  if (Blocked(i, j)) return false;
+  return std::sqrt(static_cast<double>(dist2_[Index(i, j)])) >= r / map_.resolution() + kTieCells;
+}
+
+bool Clearance::PointClear(core::Vec2 p, double r) const { return SegmentClear(p, p, r); }
+
+bool Clearance::SegmentClear(core::Vec2 a, core::Vec2 b, double r) const {
+  const double res = map_.resolution();
+  const core::Vec2 o = map_.origin();
+  // Walk the cells the segment touches. A point of a cell is within half a diagonal of its
+  // centre, so the centre distance classifies most cells at once: safe, or surely colliding.
+  // Only the rows near the cells in between need the exact row test.
+  const double rc = r / res;
+  const double safe = rc + std::sqrt(0.5) + 2 * kTieCells;
+  const float safe2 = static_cast<float>(safe * safe);
+  const double hit = rc - std::sqrt(0.5) - 2 * kTieCells;
+  const float hit2 = hit > 0 ? static_cast<float>(hit * hit) : -1.0f;
+  const int span = static_cast<int>(std::ceil(rc)) + 1;
+  std::vector<std::pair<int, int>> rows;  // row intervals to test exactly, merged as they come
+  bool clear = ForEachCellOnSegment(
+      (a.x - o.x) / res, (a.y - o.y) / res, (b.x - o.x) / res, (b.y - o.y) / res, kTieCells,
+      [&](int i, int j) {
+        if (!map_.InBounds(i, j)) return true;  // outside the map nothing blocks (an-check)
+        if (Blocked(i, j)) return false;
+        if (r <= 0) return true;  // touching no blocked cell is the whole test
+        const float d2 = dist2_[Index(i, j)];
+        if (d2 >= safe2) return true;
+        if (d2 < hit2) return false;
+        const int lo = j - span, hi = j + span;
+        if (!rows.empty() && lo <= rows.back().second + 1 && hi >= rows.back().first - 1) {
+          rows.back() = {std::min(lo, rows.back().first), std::max(hi, rows.back().second)};
+        } else {
+          rows.emplace_back(lo, hi);
+        }
+        return true;
+      });
+  if (!clear) return false;
+  for (auto [first, last] : rows) {
+    if (!RowsClear(a, b, r, first, last)) return false;
+  }
+  return true;
+}
+
+bool Clearance::RowsClear(core::Vec2 a, core::Vec2 b, double r, int first, int last) const {
+  const double res = map_.resolution();
+  const core::Vec2 o = map_.origin();
+  // Cell units: cell (i, j) is the square [i, i+1] x [j, j+1].
+  const double ax = (a.x - o.x) / res, ay = (a.y - o.y) / res;
+  const double bx = (b.x - o.x) / res, by = (b.y - o.y) / res;
+  const double reach = r / res + kTieCells;  // distances below this collide (cell units)
+  const double ylo = std::min(ay, by), yhi = std::max(ay, by);
+  const int w = map_.width();
+  const int j0 = std::max({0, first, static_cast<int>(std::floor(ylo - reach)) - 1});
+  const int j1 = std::min({map_.height() - 1, last, static_cast<int>(std::floor(yhi + reach)) + 1});
+  auto collides = [&](int i, int j) {
+    return i >= 0 && i < w &&
+           core::SegmentRectDistance(a, b, map_.CellRect(i, j)) < r + kTieCells * res;
+  };
+  for (int j = j0; j <= j1; ++j) {
+    // The gap between the segment and this row's band bounds every distance in the row.
+    if (j - yhi >= reach || ylo - (j + 1) >= reach) continue;
+    const int* left = &left_[static_cast<size_t>(j) * w];
+    const int* right = &right_[static_cast<size_t>(j) * w];
+    // The x-range where the segment lies in the closed band [j, j + 1] (widened by the tie).
+    double t0 = 0, t1 = 1;
+    if (ay != by) {
+      t0 = (j - kTieCells - ay) / (by - ay);
+      t1 = (j + 1 + kTieCells - ay) / (by - ay);
+      if (t0 > t1) std::swap(t0, t1);
+      t0 = std::max(t0, 0.0);
+      t1 = std::min(t1, 1.0);
+    } else if (ay < j - kTieCells || ay > j + 1 + kTieCells) {
+      t0 = 1, t1 = 0;
+    }
+    int k0, k1;
+    if (t0 <= t1) {  // the segment crosses the band: a blocked cell over its x-range touches it
+      double xa = ax + t0 * (bx - ax), xb = ax + t1 * (bx - ax);
+      if (xa > xb) std::swap(xa, xb);
+      k0 = std::clamp(static_cast<int>(std::floor(xa - kTieCells)), 0, w - 1);
+      k1 = std::clamp(static_cast<int>(std::floor(xb + kTieCells)), 0, w - 1);
+      if (xb + kTieCells >= 0 && xa - kTieCells <= w && right[k0] <= k1) return false;
+    } else {  // the band lies beyond one end: the nearest point is that end
+      double x = (j + 0.5 > yhi) == (ay > by) ? ax : bx;
+      k0 = k1 = std::clamp(static_cast<int>(std::floor(x)), 0, w - 1);
+      if (Blocked(k0, j) && collides(k0, j)) return false;
+    }
+    // Distance to a square of this row is convex in its column, so the nearest blocked cell on
+    // each side of the closest columns is the only candidate there.
+    if (r > 0 && (collides(left[k0], j) || collides(right[k1], j))) return false;
+    if (r <= 0 && t0 > t1 && (collides(left[k0], j) || collides(right[k1], j))) return false;
+  }
+  return true;
+}
+
+core::Vec2 Clearance::NearestBlockedCentre(core::Vec2 p, double r) const {
+  int ci, cj;
+  map_.WorldToCell(p, &ci, &cj);
+  const int w = static_cast<int>(std::ceil(r / map_.resolution())) + 1;
+  double best = std::numeric_limits<double>::infinity();
+  core::Vec2 centre = p;
+  for (int j = std::max(0, cj - w); j <= std::min(map_.height() - 1, cj + w); ++j) {
+    for (int i = std::max(0, ci - w); i <= std::min(map_.width() - 1, ci + w); ++i) {
+      if (!Blocked(i, j)) continue;
+      double d = PointRectDistance(p, map_.CellRect(i, j));
+      if (d < best) {
+        best = d;
+        centre = map_.CellCenter(i, j);
+      }
+    }
+  }
+  return centre;
+}
+
+}  // namespace autonav::plan
