@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -84,14 +85,47 @@ class FormulaCopy {
   _exit(127);
 }
 
-// Waits for `pid` to end (without reaping it) until `deadline`; false on timeout.
+// The solver runs in its own process group, so a Ctrl-C on the terminal does not reach it.
+// While a solver runs, SIGINT, SIGTERM and SIGHUP are caught: the wait stops, the solver's
+// group is killed, and the signal is raised again with the previous handling restored.
+volatile std::sig_atomic_t g_caught_signal = 0;
+
+void CatchSignal(int signal) { g_caught_signal = signal; }
+
+class ForwardSignals {
+ public:
+  ForwardSignals() {
+    g_caught_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = CatchSignal;
+    sigemptyset(&action.sa_mask);
+    for (size_t i = 0; i < kCount; ++i) {
+      sigaction(kSignals[i], nullptr, &previous_[i]);
+      // An ignored signal (a background job's SIGINT) stays ignored.
+      if (previous_[i].sa_handler != SIG_IGN) sigaction(kSignals[i], &action, nullptr);
+    }
+  }
+  ~ForwardSignals() {
+    for (size_t i = 0; i < kCount; ++i) sigaction(kSignals[i], &previous_[i], nullptr);
+    if (g_caught_signal) raise(g_caught_signal);
+  }
+  ForwardSignals(const ForwardSignals&) = delete;
+  ForwardSignals& operator=(const ForwardSignals&) = delete;
+
+ private:
+  static constexpr size_t kCount = 3;
+  static constexpr int kSignals[kCount] = {SIGINT, SIGTERM, SIGHUP};
+  struct sigaction previous_[kCount];
+};
+
+// Waits for `pid` to end (without reaping it) until `deadline` or a caught signal; false then.
 bool WaitUntil(pid_t pid, Clock::time_point deadline) {
   for (;;) {
     siginfo_t info{};
     if (waitid(P_PID, pid, &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid) {
       return true;
     }
-    if (Clock::now() >= deadline) return false;
+    if (Clock::now() >= deadline || g_caught_signal) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }
@@ -138,6 +172,7 @@ SolverRun ExternalSolver::Execute(const std::vector<std::string>& words, const s
   argv.push_back(nullptr);
   int report[2];
   if (pipe2(report, O_CLOEXEC) != 0) throw core::IoError("pipe", std::strerror(errno));
+  ForwardSignals forward_signals;
   auto start = Clock::now();
   pid_t pid = fork();
   if (pid < 0) throw core::IoError("fork", std::strerror(errno));
