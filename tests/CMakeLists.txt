@@ -28,3 +28,5 @@ foreach(case_cmd ${golden_cases})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/run.sh
                    ${CMAKE_CURRENT_SOURCE_DIR}/golden/cases/${case} ${CMAKE_BINARY_DIR}/bin)
 endforeach()
+autonav_unit_test(plan_test)
+autonav_unit_test(movingai_test)
