@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include "error_of.h"
+
 #include <sys/stat.h>
 
 #include <cstdio>
@@ -16,16 +18,7 @@
 namespace autonav::io {
 namespace {
 
-// Runs `f` and returns the message of the core::Error it throws ("" if none).
-template <typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using autonav::testing::ErrorOf;
 
 TEST(PgmTest, BinaryRoundTrip) {
   PgmImage img{3, 2, 255, {0, 10, 20, 30, 254, 255}};
@@ -151,7 +144,7 @@ namespace autonav::io {
 namespace {
 
 TEST(OutputFileTest, AppearsOnlyOnCommit) {
-  std::string path = testing::TempDir() + "/autonav_output_test.txt";
+  std::string path = ::testing::TempDir() + "/autonav_output_test.txt";
   std::remove(path.c_str());
   {
     OutputFile out(path);

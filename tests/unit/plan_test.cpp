@@ -167,7 +167,7 @@ TEST(PlannerTest, InvalidStartAndGoal) {
   PlanResult r = Solve("astar", g, {0.75, 0.75}, {1.75, 1.25});
   EXPECT_EQ(r.status, Status::kInvalidStart);
   EXPECT_EQ(r.message,
-            "start (0.75, 0.75) lies in (or on the edge of) the obstacle cell at "
+            "start (0.75, 0.75) lies in (or on the edge of) the occupied cell at "
             "(0.75, 0.75)");
   EXPECT_EQ(Solve("astar", g, {-1, 0.25}, {1.75, 1.25}).status, Status::kInvalidStart);
   EXPECT_EQ(Solve("astar", g, {0.25, 0.25}, {2.0, 0.25}).status, Status::kInvalidGoal);

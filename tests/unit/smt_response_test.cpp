@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include "error_of.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -16,16 +18,7 @@ namespace {
 
 const std::string kResponses = std::string(AUTONAV_TEST_DATA) + "/responses/";
 
-// Runs `f` and returns the message of the core::Error it throws ("" if none).
-template <typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using autonav::testing::ErrorOf;
 
 SmtResponse Parse(const std::string& text) { return ParseSmtResponse(text, "r.txt"); }
 

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <unistd.h>
+#include "error_of.h"
 
 #include <cerrno>
 #include <chrono>
@@ -31,16 +33,7 @@ SolveResult SolveFile(const std::string& name, const std::string& solver, double
   return Solve(options, Formula(name), io::ReadAll(Formula(name)));
 }
 
-// Runs `f` and returns the message of the core::Error it throws ("" if none).
-template <typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using autonav::testing::ErrorOf;
 
 bool HaveProgram(const std::string& name) {
   return system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
