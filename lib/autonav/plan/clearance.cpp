@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "autonav/core/format.h"
 #include "autonav/plan/segment_cells.h"
 
 namespace autonav::plan {
@@ -175,23 +176,26 @@ bool Clearance::RowsClear(core::Vec2 a, core::Vec2 b, double r, int first, int l
   return true;
 }
 
-core::Vec2 Clearance::NearestBlockedCentre(core::Vec2 p, double r) const {
+std::string Clearance::DescribeNearestBlocked(core::Vec2 p, double r) const {
   int ci, cj;
   map_.WorldToCell(p, &ci, &cj);
   const int w = static_cast<int>(std::ceil(r / map_.resolution())) + 1;
   double best = std::numeric_limits<double>::infinity();
-  core::Vec2 centre = p;
+  int bi = -1, bj = -1;
   for (int j = std::max(0, cj - w); j <= std::min(map_.height() - 1, cj + w); ++j) {
     for (int i = std::max(0, ci - w); i <= std::min(map_.width() - 1, ci + w); ++i) {
-      if (!Blocked(i, j)) continue;
-      double d = PointRectDistance(p, map_.CellRect(i, j));
+      double d = Blocked(i, j) ? PointRectDistance(p, map_.CellRect(i, j)) : best;
       if (d < best) {
         best = d;
-        centre = map_.CellCenter(i, j);
+        bi = i;
+        bj = j;
       }
     }
   }
-  return centre;
+  if (bi < 0) return "no blocked cell";
+  core::Vec2 c = map_.CellCenter(bi, bj);
+  return std::string(map_.at(bi, bj) == grid::Cell::kUnknown ? "the unknown" : "the occupied") +
+         " cell at (" + core::FormatFixed(c.x) + ", " + core::FormatFixed(c.y) + ")";
 }
 
 }  // namespace autonav::plan

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "autonav/core/geometry.h"
@@ -38,8 +39,9 @@ class Clearance {
   // Exact tests for a disc of radius r at a point / swept along a-b.
   bool PointClear(core::Vec2 p, double r) const;
   bool SegmentClear(core::Vec2 a, core::Vec2 b, double r) const;
-  // The centre of the blocked cell nearest to p within r + one cell, for messages.
-  core::Vec2 NearestBlockedCentre(core::Vec2 p, double r) const;
+  // The blocked cell nearest to p within r + one cell, for messages: "the occupied cell at
+  // (x, y)" or "the unknown cell at (x, y)".
+  std::string DescribeNearestBlocked(core::Vec2 p, double r) const;
 
  private:
   size_t Index(int i, int j) const { return static_cast<size_t>(j) * map_.width() + i; }

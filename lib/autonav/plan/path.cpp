@@ -46,11 +46,10 @@ bool LocateEndpoint(const GridGraph& graph, core::Vec2 p, const std::string& wha
     return false;
   }
   if (!graph.clearance().PointClear(p, r)) {
-    core::Vec2 c = graph.clearance().NearestBlockedCentre(p, r);
+    std::string cell = graph.clearance().DescribeNearestBlocked(p, r);
     *message = r > 0 ? what + " " + Point(p) + " is closer than the robot radius " +
-                           core::FormatFixed(r) + " m to the obstacle cell at " + Point(c)
-                     : what + " " + Point(p) +
-                           " lies in (or on the edge of) the obstacle cell at " + Point(c);
+                           core::FormatFixed(r) + " m to " + cell
+                     : what + " " + Point(p) + " lies in (or on the edge of) " + cell;
     return false;
   }
   *id = graph.Id(x, y);
