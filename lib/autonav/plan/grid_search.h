@@ -25,8 +25,8 @@ bool BestFirstSearch(NodeId start, NodeId goal, const Heuristic& h, const Expans
   open->Clear();
   s.Reach(start, 0, SearchSpace::kNone);
   open->Push(h(start), 0, start);
-  while (!open->Empty()) {
-    const NodeId id = open->Pop().id;
+  NodeId id;
+  while (open->Pop(&id)) {
     ++counters->expansions;
     if (id == goal) return true;
     const double g = s[id].g;
@@ -38,10 +38,10 @@ bool BestFirstSearch(NodeId start, NodeId goal, const Heuristic& h, const Expans
         open->Push(ng + h(next), ng, next);
       } else {
         SearchSpace::Node& n = s[next];
-        if (n.heap_index != SearchSpace::kClosed && ng < n.g) {
+        if (ng < n.g && !s.Closed(next)) {
           n.g = ng;
           n.parent = id;
-          open->Decrease(next, ng + h(next), ng);
+          open->Push(ng + h(next), ng, next);
         }
       }
     });

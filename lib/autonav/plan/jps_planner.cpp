@@ -140,10 +140,10 @@ void JpsPlanner::Relax(NodeId from, double g, int x, int y, int jx, int jy,
     return;
   }
   SearchSpace::Node& n = space_[next];
-  if (n.heap_index != SearchSpace::kClosed && ng < n.g) {
+  if (ng < n.g && !space_.Closed(next)) {
     n.g = ng;
     n.parent = from;
-    open_.Decrease(next, ng + h(next), ng);
+    open_.Push(ng + h(next), ng, next);
   }
 }
 
@@ -158,8 +158,8 @@ bool JpsPlanner::Search(NodeId start, NodeId goal, std::vector<NodeId>* path,
   space_.Reach(start, 0, SearchSpace::kNone);
   open_.Push(h(start), 0, start);
   int dirs[8][2];
-  while (!open_.Empty()) {
-    const NodeId id = open_.Pop().id;
+  NodeId id;
+  while (open_.Pop(&id)) {
     ++counters->expansions;
     if (id == goal) {
       *path = space_.PathTo(goal);

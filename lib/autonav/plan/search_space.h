@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -9,35 +10,33 @@
 
 namespace autonav::plan {
 
-// Per-node search memory that lives across queries. A node's record counts only when its
-// generation matches the current search, so starting a search is one increment, not a clear:
-// a query costs the nodes it touches, not the size of the map.
+// Per-node search memory that lives across queries. A node's record counts only when its stamp
+// carries the current generation, so starting a search is one increment, not a clear: a query
+// costs the nodes it touches, not the size of the map. 16 bytes a node.
 class SearchSpace {
  public:
   static constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
-  static constexpr uint32_t kClosed = kNone - 1;  // heap_index of an expanded node
 
   struct Node {
     double g;
     NodeId parent;
-    uint32_t generation;
-    uint32_t heap_index;  // position in the open list, kClosed once expanded
+    uint32_t stamp;  // 2 * generation, + 1 once expanded (closed)
   };
 
   // Sizes the arrays for `n` ids and starts a new search.
   void NewSearch(size_t n) {
-    if (nodes_.size() < n) nodes_.resize(n, Node{0, kNone, 0, kNone});
-    if (++generation_ == 0) {  // wrapped: forget every old record once
-      for (Node& node : nodes_) node.generation = 0;
+    if (nodes_.size() < n) nodes_.resize(n, Node{0, kNone, 0});
+    if (++generation_ >= (1u << 31)) {  // about to wrap: forget every old record once
+      for (Node& node : nodes_) node.stamp = 0;
       generation_ = 1;
     }
+    open_stamp_ = 2 * generation_;
   }
-  bool Seen(NodeId id) const { return nodes_[id].generation == generation_; }
-  // Makes `id` part of this search with cost g and parent, not yet in the open list.
-  Node& Reach(NodeId id, double g, NodeId parent) {
-    nodes_[id] = Node{g, parent, generation_, kNone};
-    return nodes_[id];
-  }
+  bool Seen(NodeId id) const { return (nodes_[id].stamp | 1) == (open_stamp_ | 1); }
+  bool Closed(NodeId id) const { return nodes_[id].stamp == open_stamp_ + 1; }
+  void Close(NodeId id) { nodes_[id].stamp = open_stamp_ + 1; }
+  // Makes `id` part of this search with cost g and parent, open.
+  void Reach(NodeId id, double g, NodeId parent) { nodes_[id] = Node{g, parent, open_stamp_}; }
   Node& operator[](NodeId id) { return nodes_[id]; }
   const Node& operator[](NodeId id) const { return nodes_[id]; }
 
@@ -47,78 +46,75 @@ class SearchSpace {
  private:
   std::vector<Node> nodes_;
   uint32_t generation_ = 0;
+  uint32_t open_stamp_ = 0;
 };
 
-// A binary min-heap of open nodes keyed by f, ties broken towards larger g (deeper nodes first,
-// which saves many expansions on open ground), with decrease-key through the heap_index that
-// SearchSpace keeps per node.
+// A 4-ary min-heap of open nodes keyed by f, ties broken towards larger g (deeper nodes first,
+// which saves many expansions on open ground). A lowered key is pushed again (lazy deletion):
+// the best entry of a node comes out first, and Pop() skips the later, stale ones because their
+// node is closed by then. No per-node heap positions to keep, so sifting touches only the heap.
 class OpenList {
  public:
-  struct Entry {
-    double f;
-    double g;
-    NodeId id;
-  };
-
   explicit OpenList(SearchSpace* space) : space_(space) {}
   void Clear() { heap_.clear(); }
-  bool Empty() const { return heap_.empty(); }
-  size_t Size() const { return heap_.size(); }
 
   void Push(double f, double g, NodeId id) {
-    heap_.push_back({f, g, id});
+    heap_.push_back({f, static_cast<float>(g), id});
     SiftUp(heap_.size() - 1);
   }
-  // Lowers the key of an open node.
-  void Decrease(NodeId id, double f, double g) {
-    size_t k = (*space_)[id].heap_index;
-    heap_[k].f = f;
-    heap_[k].g = g;
-    SiftUp(k);
-  }
-  // Removes the best entry and marks its node closed.
-  Entry Pop() {
-    Entry top = heap_.front();
-    (*space_)[top.id].heap_index = SearchSpace::kClosed;
-    Entry last = heap_.back();
-    heap_.pop_back();
-    if (!heap_.empty()) {
-      heap_[0] = last;
-      SiftDown(0);
+  // Takes the best open node and closes it; false when there is none.
+  bool Pop(NodeId* id) {
+    while (!heap_.empty()) {
+      const NodeId top = heap_.front().id;
+      const Entry last = heap_.back();
+      heap_.pop_back();
+      if (!heap_.empty()) SiftDown(last);
+      if (space_->Closed(top)) continue;
+      space_->Close(top);
+      *id = top;
+      return true;
     }
-    return top;
+    return false;
   }
 
  private:
+  // 16 bytes: g only breaks ties between equal f, so single precision is enough for it.
+  struct Entry {
+    double f;
+    float g;
+    NodeId id;
+  };
+  static constexpr size_t kArity = 4;  // a 4-ary heap: half the depth of a binary one
   static bool Before(const Entry& a, const Entry& b) {
     return a.f < b.f || (a.f == b.f && a.g > b.g);
   }
-  void Place(size_t k, const Entry& e) {
-    heap_[k] = e;
-    (*space_)[e.id].heap_index = static_cast<uint32_t>(k);
-  }
   void SiftUp(size_t k) {
-    Entry e = heap_[k];
+    const Entry e = heap_[k];
     while (k > 0) {
-      size_t parent = (k - 1) / 2;
+      size_t parent = (k - 1) / kArity;
       if (!Before(e, heap_[parent])) break;
-      Place(k, heap_[parent]);
+      heap_[k] = heap_[parent];
       k = parent;
     }
-    Place(k, e);
+    heap_[k] = e;
   }
-  void SiftDown(size_t k) {
-    Entry e = heap_[k];
+  // Fills the hole at the root with `e`.
+  void SiftDown(const Entry& e) {
     const size_t n = heap_.size();
+    size_t k = 0;
     while (true) {
-      size_t child = 2 * k + 1;
-      if (child >= n) break;
-      if (child + 1 < n && Before(heap_[child + 1], heap_[child])) ++child;
-      if (!Before(heap_[child], e)) break;
-      Place(k, heap_[child]);
-      k = child;
+      const size_t first = kArity * k + 1;
+      if (first >= n) break;
+      size_t best = first;
+      const size_t end = std::min(first + kArity, n);
+      for (size_t c = first + 1; c < end; ++c) {
+        if (Before(heap_[c], heap_[best])) best = c;
+      }
+      if (!Before(heap_[best], e)) break;
+      heap_[k] = heap_[best];
+      k = best;
     }
-    Place(k, e);
+    heap_[k] = e;
   }
 
   SearchSpace* space_;

@@ -52,8 +52,8 @@ class ThetaStarPlanner : public GridPlanner {
     open_.Clear();
     space_.Reach(start, 0, SearchSpace::kNone);
     open_.Push(h(start), 0, start);
-    while (!open_.Empty()) {
-      const NodeId id = open_.Pop().id;
+    NodeId id;
+    while (open_.Pop(&id)) {
       ++counters->expansions;
       if (id == goal) {
         found_ = true;
@@ -64,7 +64,7 @@ class ThetaStarPlanner : public GridPlanner {
       const double g = space_[id].g;
       expand(id, [&](NodeId next, double cost) {
         ++counters->generated;
-        if (space_.Seen(next) && space_[next].heap_index == SearchSpace::kClosed) return;
+        if (space_.Seen(next) && space_.Closed(next)) return;
         NodeId via = id;
         double ng = g + cost;
         if (parent != SearchSpace::kNone && (lazy_ != 0 || Visible(parent, next))) {
@@ -77,7 +77,7 @@ class ThetaStarPlanner : public GridPlanner {
         } else if (ng < space_[next].g) {
           space_[next].g = ng;
           space_[next].parent = via;
-          open_.Decrease(next, ng + h(next), ng);
+          open_.Push(ng + h(next), ng, next);
         }
       });
     }
@@ -92,7 +92,7 @@ class ThetaStarPlanner : public GridPlanner {
     double best = std::numeric_limits<double>::infinity();
     NodeId via = SearchSpace::kNone;
     expand(id, [&](NodeId next, double cost) {
-      if (!space_.Seen(next) || space_[next].heap_index != SearchSpace::kClosed) return;
+      if (!space_.Seen(next) || !space_.Closed(next)) return;
       if (space_[next].g + cost < best) {
         best = space_[next].g + cost;
         via = next;

@@ -184,14 +184,14 @@ PlanResult VisibilityGraphPlanner::Solve(const Query& query) {
   open_.Push(core::Distance(query.start, goal), 0, 0);
   // A path bends at a corner only along lines that support its rectangle there.
   auto tangent = [](const Corner& c, Vec2 d) { return c.sx * c.sy * d.x * d.y <= 0; };
-  while (!open_.Empty()) {
-    const NodeId u = open_.Pop().id;
+  NodeId u;
+  while (open_.Pop(&u)) {
     ++result.expansions;
     if (u == 1) break;
     const Vec2 pu = nodes_[u].p;
     const double gu = space_[u].g;
     for (NodeId v = 1; v < n; ++v) {
-      if (space_.Seen(v) && space_[v].heap_index == SearchSpace::kClosed) continue;
+      if (space_.Seen(v) && space_.Closed(v)) continue;
       const Vec2 d = nodes_[v].p - pu;
       if (!tangent(nodes_[u], d) || !tangent(nodes_[v], d)) continue;
       const double ng = gu + core::Norm(d);
@@ -204,11 +204,11 @@ PlanResult VisibilityGraphPlanner::Solve(const Query& query) {
       } else {
         space_[v].g = ng;
         space_[v].parent = u;
-        open_.Decrease(v, ng + core::Distance(nodes_[v].p, goal), ng);
+        open_.Push(ng + core::Distance(nodes_[v].p, goal), ng, v);
       }
     }
   }
-  if (!space_.Seen(1) || space_[1].heap_index != SearchSpace::kClosed) {
+  if (!space_.Seen(1) || !space_.Closed(1)) {
     result.status = Status::kNoPath;
     return result;
   }
