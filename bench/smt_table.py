@@ -100,11 +100,11 @@ def main():
             f.write(",".join(f"{r[k]:.4f}" if isinstance(r[k], float) else str(r[k]) for k in keys) + "\n")
     with open(os.path.join(a.out, "table.md"), "w") as f:
         f.write("| pair | M | obstacles | encoding | solver | variables | assertions | atoms | answer | "
-                f"median s ({a.reps} runs) | an-check |\n|" + "---|" * 11 + "\n")
+                "median s | runs | an-check |\n|" + "---|" * 12 + "\n")
         for r in rows:
             f.write(f"| {r['pair']} | {r['steps']} | {r['obstacles']} | {r['encoding']} | {r['solver']} | "
                     f"{r['variables']} | {r['assertions']} | {r['atoms']} | {r['answer']} | "
-                    f"{r['seconds']:.3f} | {r['check']} |\n")
+                    f"{r['seconds']:.3f} | {r['runs']} | {r['check']} |\n")
     print(f"wrote {a.out}/table.md and table.csv", file=sys.stderr)
 
 
