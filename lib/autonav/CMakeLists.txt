@@ -9,6 +9,7 @@ add_subdirectory(smt)
 add_subdirectory(check)
 add_subdirectory(plan)
 add_subdirectory(render)
+add_subdirectory(sim)
 
 add_library(autonav INTERFACE)
 get_property(modules GLOBAL PROPERTY AUTONAV_MODULES)

@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/io/carmen_log.h"
+
+#include <unistd.h>
+#include <zlib.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <ostream>
+
+#include "autonav/core/error.h"
+#include "autonav/core/format.h"
+
+namespace autonav::io {
+namespace {
+
+// The largest beam or remission count a line may declare; guards against absurd allocations.
+constexpr long long kMaxCount = 1000000;
+
+// A read buffer over zlib's gz* API, which reads plain files unchanged and gzip data inflated.
+// Errors are thrown from underflow(); the owning istream rethrows them (badbit in exceptions()).
+class GzBuffer : public std::streambuf {
+ public:
+  GzBuffer(gzFile file, std::string name) : file_(file), name_(std::move(name)), data_(1 << 16) {
+    gzbuffer(file_, 1 << 17);
+  }
+  ~GzBuffer() override { gzclose(file_); }
+
+ protected:
+  int_type underflow() override {
+    if (gptr() < egptr()) return traits_type::to_int_type(*gptr());
+    int n = gzread(file_, data_.data(), static_cast<unsigned>(data_.size()));
+    int err = Z_OK;
+    const char* message = gzerror(file_, &err);
+    if (n < 0 || (err != Z_OK && err != Z_STREAM_END)) {
+      throw core::IoError(
+          name_, std::string("cannot read: ") + (err == Z_ERRNO ? std::strerror(errno) : message));
+    }
+    if (n == 0) return traits_type::eof();
+    setg(data_.data(), data_.data(), data_.data() + n);
+    return traits_type::to_int_type(*gptr());
+  }
+
+ private:
+  gzFile file_;
+  std::string name_;
+  std::vector<char> data_;
+};
+
+// Splits at blanks (spaces and tabs) into views of `text`.
+void SplitFields(const std::string& text, std::vector<std::string_view>* fields) {
+  fields->clear();
+  const char* p = text.data();
+  const char* end = p + text.size();
+  while (p < end) {
+    while (p < end && (*p == ' ' || *p == '\t')) ++p;
+    const char* start = p;
+    while (p < end && *p != ' ' && *p != '\t') ++p;
+    if (p > start) fields->emplace_back(start, static_cast<size_t>(p - start));
+  }
+}
+
+}  // namespace
+
+double FlaserAngularResolution(size_t beams) {
+  if (beams < 2) return std::numbers::pi;
+  return std::numbers::pi / static_cast<double>(beams % 2 == 1 ? beams - 1 : beams);
+}
+
+CarmenLogReader::CarmenLogReader(std::istream& in, std::string source)
+    : in_(in), source_(std::move(source)) {}
+
+void CarmenLogReader::Fail(const std::string& what) const {
+  throw core::InputError(source_, line_, what);
+}
+
+bool CarmenLogReader::Next(CarmenMessage* message) {
+  while (std::getline(in_, text_)) {
+    ++line_;
+    if (!text_.empty() && text_.back() == '\r') text_.pop_back();
+    SplitFields(text_, &fields_);
+    if (fields_.empty() || fields_[0].front() == '#') continue;
+    std::string name(fields_[0]);
+    if (Parse(name, message)) {
+      message->type = name;
+      message->line = line_;
+      return true;
+    }
+    ++skipped_;
+  }
+  if (in_.bad()) throw core::IoError(source_, "read error");
+  return false;
+}
+
+bool CarmenLogReader::Parse(const std::string& name, CarmenMessage* m) {
+  const auto& f = fields_;
+  auto need = [&](size_t count, const std::string& layout) {
+    if (f.size() < count) {
+      Fail(name + ": " + std::to_string(f.size() - 1) + " fields, expected at least " +
+           std::to_string(count - 1) + " (" + layout + ")");
+    }
+  };
+  auto num = [&](size_t k) {
+    double v = 0;
+    auto [end, ec] = std::from_chars(f[k].data(), f[k].data() + f[k].size(), v);
+    if (ec != std::errc() || end != f[k].data() + f[k].size() || !std::isfinite(v)) {
+      Fail(name + ": field " + std::to_string(k) + " is not a number: '" + std::string(f[k]) + "'");
+    }
+    return v;
+  };
+  auto count = [&](size_t k) {
+    double v = num(k);
+    if (v < 0 || v > kMaxCount || v != std::floor(v)) {
+      Fail(name + ": field " + std::to_string(k) + " is not a count: '" + std::string(f[k]) + "'");
+    }
+    return static_cast<size_t>(v);
+  };
+  auto pose = [&](size_t k) { return core::Pose2{num(k), num(k + 1), num(k + 2)}; };
+  auto ranges = [&](size_t first, size_t n, core::LaserScan* s) {
+    s->ranges.resize(n);
+    for (size_t k = 0; k < n; ++k) s->ranges[k] = num(first + k);
+  };
+
+  if (name == "PARAM") {
+    need(3, "name value");
+    m->kind = CarmenMessage::Kind::kParam;
+    m->param_name = f[1];
+    m->param_value = f[2];
+    double v;
+    if (m->param_name == "robot_front_laser_max" && core::ParseDouble(m->param_value, &v) &&
+        v > 0) {
+      front_laser_max_ = v;
+    }
+    return true;
+  }
+  if (name == "ODOM" || name == "TRUEPOS") {
+    need(8, name == "ODOM" ? "x y theta tv rv accel timestamp"
+                           : "true pose, odometry pose, timestamp");
+    if (name == "ODOM") {
+      m->kind = CarmenMessage::Kind::kOdometry;
+      m->odometry = {num(7), pose(1), num(4), num(5), num(6)};
+    } else {
+      m->kind = CarmenMessage::Kind::kTruePos;
+      m->true_pose = {num(7), pose(1), pose(4)};
+    }
+    return true;
+  }
+  core::LaserScan& s = m->laser;
+  if (name == "FLASER") {
+    need(2, "num_readings");
+    size_t n = count(1);
+    need(2 + n + 7, std::to_string(n) + " ranges, laser pose, odometry pose, timestamp");
+    m->kind = CarmenMessage::Kind::kLaser;
+    ranges(2, n, &s);
+    s.start_angle = -std::numbers::pi / 2;
+    s.angular_resolution = FlaserAngularResolution(n);
+    s.fov = n > 0 ? (n - 1) * s.angular_resolution : 0;
+    s.max_range = front_laser_max_;
+    s.has_pose = true;
+    s.laser_pose = pose(2 + n);
+    s.robot_pose = pose(5 + n);
+    s.tv = s.rv = 0;
+    s.t = num(8 + n);
+    return true;
+  }
+  if (name == "ROBOTLASER1" || name == "RAWLASER1") {
+    const bool robot = name == "ROBOTLASER1";
+    need(9, "laser_type start_angle fov resolution max_range accuracy remission_mode n");
+    size_t n = count(8);
+    need(10 + n, std::to_string(n) + " ranges, num_remissions");
+    size_t rem = count(9 + n);
+    size_t k = 10 + n + rem;  // the first field after the remissions
+    need(k + (robot ? 12 : 1),
+         robot ? "laser pose, robot pose, tv rv forward side turn, timestamp" : "timestamp");
+    m->kind = CarmenMessage::Kind::kLaser;
+    s.start_angle = num(2);
+    s.fov = num(3);
+    s.angular_resolution = num(4);
+    s.max_range = num(5);
+    s.accuracy = num(6);
+    ranges(9, n, &s);
+    s.has_pose = robot;
+    s.laser_pose = robot ? pose(k) : core::Pose2{};
+    s.robot_pose = robot ? pose(k + 3) : core::Pose2{};
+    s.tv = robot ? num(k + 6) : 0;
+    s.rv = robot ? num(k + 7) : 0;
+    s.t = num(robot ? k + 11 : k);
+    return true;
+  }
+  return false;
+}
+
+CarmenLogInput::CarmenLogInput(const std::string& path)
+    : name_(path == "-" ? "<stdin>" : path), stream_(nullptr) {
+  gzFile file = nullptr;
+  if (path == "-") {
+    int fd = dup(STDIN_FILENO);
+    if (fd >= 0) file = gzdopen(fd, "rb");
+    if (file == nullptr && fd >= 0) close(fd);
+  } else {
+    file = gzopen(path.c_str(), "rb");
+  }
+  if (file == nullptr) {
+    throw core::IoError(name_, std::string("cannot open: ") +
+                                   (errno != 0 ? std::strerror(errno) : "out of memory"));
+  }
+  buffer_ = std::make_unique<GzBuffer>(file, name_);
+  stream_.rdbuf(buffer_.get());
+  stream_.exceptions(std::ios::badbit);
+}
+
+CarmenLogInput::~CarmenLogInput() = default;
+
+CarmenLogWriter::CarmenLogWriter(std::ostream& out, std::string host, int range_decimals)
+    : out_(out), host_(std::move(host)), range_decimals_(range_decimals) {}
+
+void CarmenLogWriter::Comment(const std::string& text) { out_ << "# " << text << "\n"; }
+
+void CarmenLogWriter::Param(const std::string& name, const std::string& value) {
+  out_ << "PARAM " << name << " " << value << " " << host_ << " 0\n";
+}
+
+void CarmenLogWriter::Ranges(const core::LaserScan& scan) {
+  out_ << scan.ranges.size();
+  for (double r : scan.ranges) out_ << " " << core::FormatFixed(r, range_decimals_);
+}
+
+void CarmenLogWriter::Tail(double t) {
+  std::string ts = core::FormatFixed(t);
+  out_ << " " << ts << " " << host_ << " " << ts << "\n";
+}
+
+void CarmenLogWriter::Laser(const core::LaserScan& scan) {
+  using core::FormatFixed;
+  auto pose = [&](const core::Pose2& p) {
+    out_ << " " << FormatFixed(p.x) << " " << FormatFixed(p.y) << " " << FormatFixed(p.theta);
+  };
+  const size_t n = scan.ranges.size();
+  const bool flaser = scan.has_pose && std::abs(scan.start_angle + std::numbers::pi / 2) < 1e-9 &&
+                      std::abs(scan.angular_resolution - FlaserAngularResolution(n)) < 1e-12;
+  if (flaser) {
+    out_ << "FLASER ";
+    Ranges(scan);
+    pose(scan.laser_pose);
+    pose(scan.robot_pose);
+    Tail(scan.t);
+    return;
+  }
+  out_ << (scan.has_pose ? "ROBOTLASER1" : "RAWLASER1") << " 0 " << FormatFixed(scan.start_angle)
+       << " " << FormatFixed(scan.fov) << " " << FormatFixed(scan.angular_resolution, 9) << " "
+       << FormatFixed(scan.max_range) << " " << FormatFixed(scan.accuracy) << " 0 ";
+  Ranges(scan);
+  out_ << " 0";  // no remissions
+  if (scan.has_pose) {
+    pose(scan.laser_pose);
+    pose(scan.robot_pose);
+    out_ << " " << FormatFixed(scan.tv) << " " << FormatFixed(scan.rv) << " 0 0 0";
+  }
+  Tail(scan.t);
+}
+
+void CarmenLogWriter::Odometry(const core::OdometryReading& o) {
+  using core::FormatFixed;
+  out_ << "ODOM " << FormatFixed(o.pose.x) << " " << FormatFixed(o.pose.y) << " "
+       << FormatFixed(o.pose.theta) << " " << FormatFixed(o.tv) << " " << FormatFixed(o.rv) << " "
+       << FormatFixed(o.accel);
+  Tail(o.t);
+}
+
+}  // namespace autonav::io
