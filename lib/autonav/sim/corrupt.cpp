@@ -58,7 +58,7 @@ CorruptResult Corrupt(const CorruptOptions& options, io::CarmenLogReader& in,
       reading.rv = d.theta / (scan.t - last_t);
     }
     out.Odometry(reading);
-    if (truth) truth->poses.push_back({scan.t, next.x, next.y, next.theta});
+    if (truth) truth->poses.push_back({scan.t, next.x, next.y, core::NormalizeAngle(next.theta)});
     scan.robot_pose = odometry;
     scan.laser_pose = core::Compose(odometry, mount);
     out.Laser(scan);

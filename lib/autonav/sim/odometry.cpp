@@ -10,9 +10,6 @@
 namespace autonav::sim {
 namespace {
 
-// Below this translation (metres) a motion is a pure turn: its direction is meaningless.
-constexpr double kMinTranslation = 1e-3;
-
 bool ReachesStep(const core::Pose2& d, const OdometryNoise& n) {
   return std::hypot(d.x, d.y) >= n.step_trans || std::abs(d.theta) >= n.step_rot;
 }
@@ -39,10 +36,11 @@ core::Pose2 SampleOdometry(const core::Pose2& delta, const OdometryNoise& n, Ran
     trans = -trans;
   }
   double rot2 = core::NormalizeAngle(delta.theta - rot1);
-  // The noise of a tiny translation is that of a pure turn; its direction is jitter.
-  const bool turn = std::abs(trans) < kMinTranslation;
-  const double r1 = turn ? 0.0 : rot1 * rot1;
-  const double r2 = turn ? delta.theta * delta.theta : rot2 * rot2;
+  // The variances are those of the arc through both poses (rot1 = rot2 = half the turn), the
+  // motion a differential drive makes: the few millimetres a SLAM reference wobbles sideways
+  // would otherwise count as quarter turns and get their noise.
+  const double half = delta.theta / 2;
+  const double r1 = half * half, r2 = half * half;
   const double tt = trans * trans;
   double h_rot1 = rot1 - rng.Normal(std::sqrt(n.alpha1 * r1 + n.alpha2 * tt));
   double h_trans = trans - rng.Normal(std::sqrt(n.alpha3 * tt + n.alpha4 * (r1 + r2)));

@@ -32,10 +32,11 @@ struct OdometryNoise {
 };
 
 // The odometry reading of one true motion `delta` (in the robot frame): the motion is split into
-// rot1, trans, rot2 (a backward motion as a reversed forward one; a motion shorter than 1 mm
-// gets the noise of a pure turn), each part is perturbed by zero-mean Gaussian noise of the
-// model's variance and scaled, and the reading is returned as a motion in the form of `delta`.
-// With all noise zero the reading is `delta` (to rounding).
+// rot1, trans, rot2 (a backward motion as a reversed forward one), each part is perturbed by
+// zero-mean Gaussian noise and scaled, and the reading is returned as a motion in the form of
+// `delta`. The variances are the model's for the arc through both poses (rot1 = rot2 = half the
+// turn), what a differential drive does, so that sideways wobble in a reference trajectory is
+// not taken for quarter turns. With all noise zero the reading is `delta` (to rounding).
 core::Pose2 SampleOdometry(const core::Pose2& delta, const OdometryNoise& noise, Random& rng);
 
 // Dead reckoning along a true trajectory given pose by pose (the simulator's steps): whenever
