@@ -12,6 +12,28 @@ namespace {
 
 using core::FormatFixed;
 
+// Value checks with plain messages ("--rate: must be a number > 0, got '-5'").
+CLI::Validator Above(double min) {
+  return CLI::Validator(
+      [min](std::string& text) {
+        double v;
+        if (core::ParseDouble(text, &v) && v > min) return std::string();
+        return "must be a number > " + FormatFixed(min) + ", got '" + text + "'";
+      },
+      "> " + FormatFixed(min));
+}
+
+CLI::Validator Within(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) {
+        double v;
+        if (core::ParseDouble(text, &v) && v >= lo && v <= hi) return std::string();
+        return "must be a number in [" + FormatFixed(lo) + ", " + FormatFixed(hi) + "], got '" +
+               text + "'";
+      },
+      "in [" + FormatFixed(lo) + ", " + FormatFixed(hi) + "]");
+}
+
 std::string Join(std::initializer_list<double> values) {
   std::string text;
   for (double v : values) text += (text.empty() ? "" : ",") + FormatFixed(v, 9);
@@ -39,25 +61,46 @@ void SimFlags::Register(CLI::App* app, SimOptions* o) {
   sim_ = o;
   RobotOptions& r = o->robot;
   LidarOptions& l = o->lidar;
-  app->add_option("--radius", r.radius, "Robot radius, m")->capture_default_str();
-  app->add_option("--max-speed", r.max_speed, "Speed limit, m/s")->capture_default_str();
-  app->add_option("--max-turn", r.max_turn, "Turn rate limit, rad/s")->capture_default_str();
-  app->add_option("--max-accel", r.max_accel, "Acceleration limit, m/s^2")->capture_default_str();
+  app->add_option("--radius", r.radius, "Robot radius, m")->capture_default_str()->check(Above(0));
+  app->add_option("--max-speed", r.max_speed, "Speed limit, m/s")
+      ->capture_default_str()
+      ->check(Above(0));
+  app->add_option("--max-turn", r.max_turn, "Turn rate limit, rad/s")
+      ->capture_default_str()
+      ->check(Above(0));
+  app->add_option("--max-accel", r.max_accel, "Acceleration limit, m/s^2")
+      ->capture_default_str()
+      ->check(Above(0));
   app->add_option("--max-turn-accel", r.max_turn_accel, "Turn acceleration limit, rad/s^2")
-      ->capture_default_str();
-  app->add_option("--beams", l.beams, "Lidar beams")->capture_default_str();
-  app->add_option("--fov", l.fov, "Lidar field of view, degrees")->capture_default_str();
-  app->add_option("--max-range", l.max_range, "Lidar range, m")->capture_default_str();
-  app->add_option("--rate", l.rate, "Scans per second")->capture_default_str();
+      ->capture_default_str()
+      ->check(Above(0));
+  app->add_option("--beams", l.beams, "Lidar beams")
+      ->capture_default_str()
+      ->check(Within(1, 100000));
+  app->add_option("--fov", l.fov, "Lidar field of view, degrees")
+      ->capture_default_str()
+      ->check(Above(0) & Within(0, 360));
+  app->add_option("--max-range", l.max_range, "Lidar range, m")
+      ->capture_default_str()
+      ->check(Above(0));
+  app->add_option("--rate", l.rate, "Scans per second")->capture_default_str()->check(Above(0));
   app->add_option("--laser-offset", laser_offset_, "Laser pose on the robot X,Y,THETA (m, rad)")
       ->capture_default_str();
   app->add_option("--range-noise", l.range_noise, "Range noise standard deviation, m")
-      ->capture_default_str();
-  app->add_option("--dropout", l.dropout, "Probability a beam reads 0")->capture_default_str();
+      ->capture_default_str()
+      ->check(Within(0, 1e9));
+  app->add_option("--dropout", l.dropout, "Probability a beam reads 0")
+      ->capture_default_str()
+      ->check(Within(0, 1));
   app->add_option("--max-range-prob", l.max_range_prob, "Probability a beam misses its echo")
-      ->capture_default_str();
-  app->add_option("--odom-rate", o->odom_rate, "ODOM messages per second")->capture_default_str();
-  app->add_option("--dt", o->dt, "Seconds per simulation step")->capture_default_str();
+      ->capture_default_str()
+      ->check(Within(0, 1));
+  app->add_option("--odom-rate", o->odom_rate, "ODOM messages per second")
+      ->capture_default_str()
+      ->check(Above(0));
+  app->add_option("--dt", o->dt, "Seconds per simulation step")
+      ->capture_default_str()
+      ->check(Above(0) & Within(0, 0.1));
   RegisterOdometry(app, &o->odometry, &o->seed, &o->odom_from_zero);
 }
 
@@ -192,16 +235,15 @@ void ApplyParamFile(CLI::App* app, const std::string& path) {
     }
     CLI::Option* opt = app->get_option_no_throw("--" + key);
     if (opt == nullptr || key == "params" || key == "help") {
-      throw core::InputError(
-          path, line,
-          "unknown parameter '" + key + "' (see an-sim " + app->get_name() + " --help)");
+      throw core::InputError(path, line,
+                             "unknown parameter '" + key + "' (see --help for the flags)");
     }
     if (opt->count() > 0) continue;  // given on the command line
     try {
       opt->add_result(value);
       opt->run_callback();
     } catch (const CLI::Error& e) {
-      throw core::InputError(path, line, key + ": " + e.what());
+      throw core::InputError(path, line, e.what());
     }
   }
 }
