@@ -35,8 +35,14 @@ class GzBuffer : public std::streambuf {
     int err = Z_OK;
     const char* message = gzerror(file_, &err);
     if (n < 0 || (err != Z_OK && err != Z_STREAM_END)) {
-      throw core::IoError(
-          name_, std::string("cannot read: ") + (err == Z_ERRNO ? std::strerror(errno) : message));
+      std::string what = err == Z_ERRNO ? std::strerror(errno) : message;
+      // zlib starts its message with the path it opened ("<fd:3>" for stdin).
+      size_t colon = what.find(": ");
+      if (colon != std::string::npos &&
+          (what.rfind(name_ + ": ", 0) == 0 || what.rfind("<fd:", 0) == 0)) {
+        what.erase(0, colon + 2);
+      }
+      throw core::IoError(name_, "cannot read: " + what);
     }
     if (n == 0) return traits_type::eof();
     setg(data_.data(), data_.data(), data_.data() + n);

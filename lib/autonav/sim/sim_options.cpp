@@ -23,6 +23,16 @@ CLI::Validator Above(double min) {
       "> " + FormatFixed(min));
 }
 
+CLI::Validator AtLeast(double min) {
+  return CLI::Validator(
+      [min](std::string& text) {
+        double v;
+        if (core::ParseDouble(text, &v) && v >= min) return std::string();
+        return "must be a number >= " + FormatFixed(min) + ", got '" + text + "'";
+      },
+      ">= " + FormatFixed(min));
+}
+
 CLI::Validator Within(double lo, double hi) {
   return CLI::Validator(
       [lo, hi](std::string& text) {
@@ -88,7 +98,7 @@ void SimFlags::Register(CLI::App* app, SimOptions* o) {
       ->capture_default_str();
   app->add_option("--range-noise", l.range_noise, "Range noise standard deviation, m")
       ->capture_default_str()
-      ->check(Within(0, 1e9));
+      ->check(AtLeast(0));
   app->add_option("--dropout", l.dropout, "Probability a beam reads 0")
       ->capture_default_str()
       ->check(Within(0, 1));

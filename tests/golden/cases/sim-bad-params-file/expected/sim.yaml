@@ -1,0 +1,2 @@
+beams: 19
+range-noise: -0.1
