@@ -37,6 +37,8 @@ class FrontierPolicy : public ExplorePolicy {
     sim_ = sim;
     PursuitOptions po;
     po.lookahead = lookahead_;
+    po.tolerance = 0.2;  // near enough to look: no slow, precise approach
+    po.approach_gain = 1e3;
     pursuit_ = std::make_unique<PurePursuit>(po, sim.robot.max_speed, sim.robot.max_turn);
     mode_ = spin_ > 0 ? Mode::kSpin : Mode::kPlan;
   }
@@ -47,21 +49,23 @@ class FrontierPolicy : public ExplorePolicy {
     stats->Set("replans", replans_);
     stats->Set("frontier_targets", targets_);
     stats->Set("frontiers_set_aside", set_aside_);
+    stats->Set("spin_s", mode_time_[0]);
+    stats->Set("go_s", mode_time_[2]);
+    stats->Set("face_s", mode_time_[3]);
   }
 
  private:
   enum class Mode { kSpin, kPlan, kGo, kFace, kDone };
 
   bool Replan(const PolicyInput& in);
+  Decision Go(const PolicyInput& in);
+  Decision Face(const PolicyInput& in);
+  bool IsFrontier(const grid::Map& belief, int block) const;
   std::vector<int> Frontiers(const grid::Map& belief) const;
   void MarkGoals(const grid::Map& belief);
   NodeId StartNode(core::Vec2 p) const;
   void Dijkstra(NodeId start);
   void SetAside(core::Vec2 around, const grid::Map& belief);
-  Velocity TurnTo(double heading, double current) const {
-    double e = core::NormalizeAngle(heading - current);
-    return {0, std::clamp(2 * e, -sim_.robot.max_turn, sim_.robot.max_turn)};
-  }
 
   double margin_ = 0.1;
   double replan_ = 1.0;
@@ -86,12 +90,15 @@ class FrontierPolicy : public ExplorePolicy {
   std::vector<uint8_t> set_aside_mask_;  // per belief block
   core::Vec2 target_;
   core::Vec2 target_frontier_;
+  int target_block_ = 0;  // the belief block of target_frontier_
   bool has_target_ = false;
   bool faced_ = false;
   long long replans_ = 0, targets_ = 0, set_aside_ = 0;
+  double mode_time_[5] = {0, 0, 0, 0, 0};  // seconds spent in each mode
 };
 
 Decision FrontierPolicy::Decide(const PolicyInput& in) {
+  mode_time_[static_cast<int>(mode_)] += sim_.dt;
   switch (mode_) {
     case Mode::kSpin: {
       if (spin_started_) spun_ += std::abs(core::NormalizeAngle(in.pose.theta - last_heading_));
@@ -108,50 +115,71 @@ Decision FrontierPolicy::Decide(const PolicyInput& in) {
       }
       mode_ = Mode::kGo;
       return {};
-    case Mode::kGo: {
-      blocked_ += in.blocked;
-      if (blocked_ > 200 || in.t - progress_time_ > 15) {  // stuck or not getting closer
-        SetAside(target_, in.map->belief());
-        mode_ = Mode::kPlan;
-        return {};
-      }
-      if (in.t - last_plan_ >= replan_ && !Replan(in)) {
-        mode_ = Mode::kDone;
-        return {{}, true};
-      }
-      Velocity v = pursuit_->Control(in.pose);
-      const double left = pursuit_->length() - pursuit_->progress();
-      if (left < best_progress_ - 0.05) {
-        best_progress_ = left;
-        progress_time_ = in.t;
-      }
-      if (pursuit_->arrived()) {
-        mode_ = Mode::kFace;
-        faced_ = false;
-        return {};
-      }
-      return {v};
-    }
-    case Mode::kFace: {
-      const core::Vec2 d = target_frontier_ - in.pose.position();
-      const double heading = std::atan2(d.y, d.x);
-      if (std::abs(core::NormalizeAngle(heading - in.pose.theta)) > 0.1) {
-        return {TurnTo(heading, in.pose.theta)};
-      }
-      // Facing it: wait for a scan from here, then whatever frontier is left here stays.
-      if (!faced_) {
-        faced_ = true;
-        return {};
-      }
-      if (!in.scan) return {};
-      SetAside(target_, in.map->belief());
-      mode_ = Mode::kPlan;
-      return {};
-    }
+    case Mode::kGo:
+      return Go(in);
+    case Mode::kFace:
+      return Face(in);
     case Mode::kDone:
       return {{}, true};
   }
   return {};
+}
+
+Decision FrontierPolicy::Go(const PolicyInput& in) {
+  blocked_ += in.blocked;
+  if (blocked_ > 200 || in.t - progress_time_ > 15) {  // stuck, or not getting closer
+    SetAside(target_, in.map->belief());
+    mode_ = Mode::kPlan;
+    return {};
+  }
+  if (in.t - last_plan_ >= replan_ && !Replan(in)) {
+    mode_ = Mode::kDone;
+    return {{}, true};
+  }
+  Velocity v = pursuit_->Control(in.pose);
+  const double left = pursuit_->length() - pursuit_->progress();
+  if (left < best_progress_ - 0.05) {
+    best_progress_ = left;
+    progress_time_ = in.t;
+  }
+  if (!pursuit_->arrived()) return {v};
+  mode_ = Mode::kFace;
+  faced_ = false;
+  return {};
+}
+
+// At the target: look at the frontier (unless the laser sees it already), take a scan, and set
+// aside whatever frontier is still in view from here. A frontier seen meanwhile needs none of it.
+Decision FrontierPolicy::Face(const PolicyInput& in) {
+  if (!IsFrontier(in.map->belief(), target_block_)) {
+    mode_ = Mode::kPlan;
+    return {};
+  }
+  const core::Vec2 d = target_frontier_ - in.pose.position();
+  const double bearing =
+      core::NormalizeAngle(std::atan2(d.y, d.x) - in.pose.theta - sim_.lidar.offset.theta);
+  const double half_fov = sim_.lidar.fov * std::numbers::pi / 360;
+  if (!faced_ && std::abs(bearing) > std::max(0.05, half_fov - 0.2)) {
+    const double w = std::clamp(2 * bearing, -sim_.robot.max_turn, sim_.robot.max_turn);
+    return {{0, std::copysign(std::max(std::abs(w), 0.2), w)}};
+  }
+  if (!faced_) {
+    faced_ = true;  // the next scan is taken from here
+    return {};
+  }
+  if (!in.scan) return {};
+  SetAside(target_, in.map->belief());
+  mode_ = Mode::kPlan;
+  return {};
+}
+
+bool FrontierPolicy::IsFrontier(const grid::Map& belief, int block) const {
+  const int w = belief.width(), i = block % w, j = block / w;
+  auto unknown = [&](int a, int b) {
+    return belief.InBounds(a, b) && belief.at(a, b) == grid::Cell::kUnknown;
+  };
+  return belief.at(i, j) == grid::Cell::kFree && !set_aside_mask_[block] &&
+         (unknown(i + 1, j) || unknown(i - 1, j) || unknown(i, j + 1) || unknown(i, j - 1));
 }
 
 // The frontier blocks (free, 4-adjacent to an unknown block, not set aside) grouped into
@@ -160,17 +188,8 @@ Decision FrontierPolicy::Decide(const PolicyInput& in) {
 // hit its solid part, so the unknown block beside it lies inside the obstacle.
 std::vector<int> FrontierPolicy::Frontiers(const grid::Map& belief) const {
   const int w = belief.width(), h = belief.height();
-  auto unknown = [&](int i, int j) {
-    return belief.InBounds(i, j) && belief.at(i, j) == grid::Cell::kUnknown;
-  };
   std::vector<uint8_t> mark(static_cast<size_t>(w) * h, 0);  // 1 frontier, 2 clustered
-  for (int j = 0; j < h; ++j) {
-    for (int i = 0; i < w; ++i) {
-      mark[j * w + i] =
-          belief.at(i, j) == grid::Cell::kFree && !set_aside_mask_[j * w + i] &&
-          (unknown(i + 1, j) || unknown(i - 1, j) || unknown(i, j + 1) || unknown(i, j - 1));
-    }
-  }
+  for (int k = 0; k < w * h; ++k) mark[k] = IsFrontier(belief, k);
   std::vector<int> kept, cluster;
   for (int k = 0; k < w * h; ++k) {
     if (mark[k] != 1) continue;
@@ -313,6 +332,7 @@ bool FrontierPolicy::Replan(const PolicyInput& in) {
   has_target_ = true;
   target_ = target;
   const int f = goal_frontier_[best];
+  target_block_ = f;
   target_frontier_ = belief_->CellCenter(f % belief_->width(), f / belief_->width());
   pursuit_->SetPath(std::move(path));
   return true;
