@@ -31,12 +31,14 @@ struct Flags {
   sim::CorruptOptions corrupt;
 };
 
-// A progress line that rewrites itself, only when stderr is a terminal.
-std::function<void(double, double)> Progress(const autonav::app::Tool& tool, const char* what) {
+// A progress line that rewrites itself, only when stderr is a terminal: "<t> s simulated, " and
+// the value times `scale` with `unit` after it.
+std::function<void(double, double)> Progress(const autonav::app::Tool& tool, double scale,
+                                             const char* unit) {
   if (tool.quiet() || !isatty(STDERR_FILENO)) return nullptr;
-  return [what](double t, double value) {
-    std::cerr << "\ran-sim: " << FormatFixed(t, 0) << " s simulated, " << what
-              << FormatFixed(value, 3) << "\033[K" << std::flush;
+  return [scale, unit](double t, double value) {
+    std::cerr << "\ran-sim: " << FormatFixed(t, 0) << " s simulated, "
+              << FormatFixed(scale * value, 1) << unit << "\033[K" << std::flush;
   };
 }
 
@@ -62,7 +64,7 @@ ExitCode Explore(const autonav::app::Tool& tool, Flags& f) {
   autonav::grid::Map world = io::ReadMap(f.world);
   o.header = "an-sim explore: world=" + f.world + " start=" + f.start + " policy=" + o.policy +
              " " + f.explore_sim.Describe() + " (poses are odometry only, never the truth)";
-  o.progress = Progress(tool, "coverage ");
+  o.progress = Progress(tool, 100, "% seen");
   io::OutputFile out(f.output);
   io::CarmenLogWriter log(out.stream());
   autonav::core::Trajectory truth;
@@ -80,6 +82,11 @@ ExitCode Explore(const autonav::app::Tool& tool, Flags& f) {
             " m2 reachable free space in " + FormatFixed(r.time, 1) + " s simulated, " +
             FormatFixed(r.distance, 1) + " m driven, " + std::to_string(r.scans) + " scans -> " +
             f.output);
+  if (r.end == sim::ExploreEnd::kExplored && r.coverage < o.coverage) {
+    tool.Warn(
+        "no reachable frontier is left: the rest of the free space lies beyond gaps the robot "
+        "does not plan through (radius plus the policy's margin)");
+  }
   return ExitCode::kSuccess;
 }
 
@@ -92,7 +99,7 @@ ExitCode Follow(const autonav::app::Tool& tool, Flags& f) {
       f.start.empty() ? sim::PlanStart(plan) : sim::ParsePose(f.start, "--start");
   o.header = "an-sim follow: world=" + f.world + " plan=" + o.plan_name + " " +
              f.follow_sim.Describe() + " (poses are odometry only, never the truth)";
-  o.progress = Progress(tool, "metres to the goal ");
+  o.progress = Progress(tool, 1, " m to the goal");
   io::OutputFile out(f.output);
   io::CarmenLogWriter log(out.stream());
   autonav::core::Trajectory truth;
@@ -135,7 +142,8 @@ ExitCode Corrupt(const autonav::app::Tool& tool, Flags& f) {
 CLI::App* Subcommand(CLI::App& app, const char* name, const char* what, Flags& f) {
   CLI::App* sub = app.add_subcommand(name, what);
   sub->add_option("-o,--output", f.output, "CARMEN log to write; - for stdout")->required();
-  sub->add_option("--truth", f.truth, "Trajectory CSV (t,x,y,theta) of the true pose per scan");
+  sub->add_option("--truth", f.truth,
+                  "Trajectory CSV (t,x,y,theta): the true (corrupt: reference) pose at each scan");
   return sub;
 }
 
