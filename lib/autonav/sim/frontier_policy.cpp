@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Frontier exploration (Yamauchi 1997) on the belief map: a frontier is a free block next to an
-// unknown one; the robot plans on the belief grid inflated by its radius plus a margin (unknown
-// blocks count as obstacles, so it only drives where it has seen free space), goes to the
-// nearest node from which a frontier lies within view, faces it, and re-plans as the map grows.
-// A frontier that stays after the robot went and looked (a crevice no beam can reach) is set
-// aside. Exploration ends when no frontier is reachable.
+// unknown one, in a cluster of at least min_frontier blocks; the robot plans on the belief grid
+// inflated by its radius plus a margin (unknown blocks count as obstacles, so it only drives
+// where it has seen free space), goes to the nearest node from which a frontier lies within
+// view, turns to it unless the laser sees it already, and re-plans as the map grows. A frontier
+// that stays after the robot went and looked (a crevice no beam can reach) is set aside.
+// Exploration ends when no frontier is reachable.
 #include <cmath>
 #include <limits>
 #include <numbers>
