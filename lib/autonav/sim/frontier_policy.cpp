@@ -38,8 +38,10 @@ class FrontierPolicy : public ExplorePolicy {
     sim_ = sim;
     PursuitOptions po;
     po.lookahead = lookahead_;
-    po.tolerance = 0.2;  // near enough to look: no slow, precise approach
-    po.approach_gain = 1e3;
+    // Near enough to look: no braking, no stops at corners; the margin absorbs the cutting.
+    po.tolerance = 0.2;
+    po.decel = 1e3;
+    po.corner = std::numbers::pi;
     pursuit_ = std::make_unique<PurePursuit>(po, sim.robot.max_speed, sim.robot.max_turn);
     mode_ = spin_ > 0 ? Mode::kSpin : Mode::kPlan;
   }

@@ -13,7 +13,8 @@ void PursuitOptions::Validate() const {
   if (!(lookahead > 0)) throw core::UsageError("--lookahead must be positive");
   if (!(tolerance > 0)) throw core::UsageError("--tolerance must be positive");
   if (!(turn_in_place > 0)) throw core::UsageError("turn_in_place must be positive");
-  if (!(turn_gain > 0 && approach_gain > 0)) throw core::UsageError("gains must be positive");
+  if (!(turn_gain > 0 && decel > 0)) throw core::UsageError("turn_gain and decel must be > 0");
+  if (!(corner > 0)) throw core::UsageError("--corner must be positive");
 }
 
 PurePursuit::PurePursuit(const PursuitOptions& options, double max_speed, double max_turn)
@@ -27,6 +28,19 @@ void PurePursuit::SetPath(std::vector<core::Vec2> path) {
   for (size_t k = 1; k < path_.size(); ++k) {
     cumulative_[k] = cumulative_[k - 1] + core::Distance(path_[k - 1], path_[k]);
   }
+  corners_.clear();
+  const double half = options_.lookahead / 2;
+  for (size_t k = 1; k + 1 < path_.size(); ++k) {
+    core::Vec2 in = path_[k] - PointAt(cumulative_[k] - half);
+    core::Vec2 out = PointAt(cumulative_[k] + half) - path_[k];
+    double turn = std::atan2(in.x * out.y - in.y * out.x, core::Dot(in, out));
+    // Way-points within half a lookahead of a corner belong to the same turn.
+    if (std::abs(turn) > options_.corner &&
+        (corners_.empty() || cumulative_[k] - cumulative_[corners_.back()] > half)) {
+      corners_.push_back(k);
+    }
+  }
+  next_corner_ = 0;
   segment_ = 0;
   progress_ = 0;
   deviation_ = 0;
@@ -59,12 +73,25 @@ void PurePursuit::Project(core::Vec2 p) {
 
 core::Vec2 PurePursuit::PointAt(double s) const {
   if (s >= length()) return path_.back();
+  if (s <= 0) return path_.front();
   size_t k = static_cast<size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), s) -
                                  cumulative_.begin());
   k = std::clamp<size_t>(k, 1, path_.size() - 1);
   double len = cumulative_[k] - cumulative_[k - 1];
   double u = len > 0 ? (s - cumulative_[k - 1]) / len : 0.0;
   return path_[k - 1] + u * (path_[k] - path_[k - 1]);
+}
+
+double PurePursuit::Horizon(core::Vec2 p) {
+  const double reach = std::min(0.03, options_.tolerance);  // this near, a corner is reached
+  while (next_corner_ < corners_.size()) {
+    const size_t k = corners_[next_corner_];
+    if (progress_ < cumulative_[k] - reach && core::Distance(p, path_[k]) > reach) {
+      return cumulative_[k];
+    }
+    ++next_corner_;
+  }
+  return length();
 }
 
 Velocity PurePursuit::Control(const core::Pose2& pose) {
@@ -76,14 +103,17 @@ Velocity PurePursuit::Control(const core::Pose2& pose) {
     arrived_ = true;
     return {};
   }
-  const core::Vec2 local = core::Inverse(pose).Apply(PointAt(progress_ + options_.lookahead));
+  const double horizon = Horizon(p);
+  const core::Vec2 local =
+      core::Inverse(pose).Apply(PointAt(std::min(progress_ + options_.lookahead, horizon)));
   const double alpha = std::atan2(local.y, local.x);
   if (std::abs(alpha) > options_.turn_in_place) {
     return {0, std::clamp(options_.turn_gain * alpha, -max_turn_, max_turn_)};
   }
   const double d2 = core::Dot(local, local);
   const double curvature = d2 > 0 ? 2 * local.y / d2 : 0.0;
-  double v = std::min(max_speed_, options_.approach_gain * to_goal + 0.05);
+  const double stop = horizon < length() ? horizon - progress_ : to_goal;  // where it stops
+  double v = std::min(max_speed_, std::sqrt(2 * options_.decel * stop) + 0.05);
   if (curvature != 0) v = std::min(v, max_turn_ / std::abs(curvature));
   return {v, v * curvature};
 }

@@ -19,15 +19,19 @@ struct PursuitOptions {
   double tolerance = 0.1;      // metres: the goal is reached within this distance
   double turn_in_place = 0.6;  // radians: a larger heading error stops the robot to turn first
   double turn_gain = 2.0;      // turn rate per radian of heading error when turning in place
-  double approach_gain = 1.0;  // speed per metre left near the goal (slows the final approach)
+  double decel = 0.5;          // m/s^2 planned braking before a corner and the goal
+  double corner = 0.5;         // radians: the path turning more than this is a corner
   void Validate() const;       // throws core::UsageError
 };
 
 // Pure pursuit (Coulter 1992) along a polyline: the robot steers on the arc through the path
 // point one lookahead distance beyond its projection on the path, at the speed limit reduced so
-// that the turn rate stays within its limit and the robot slows down near the goal. When the
-// heading error exceeds turn_in_place the robot turns on the spot instead. The projection only
-// moves forward, so a path that passes near itself is followed in order.
+// that the turn rate stays within its limit and the robot can brake (at `decel`) for the goal. When
+// the heading error exceeds turn_in_place the robot turns on the spot instead. At a corner (the
+// direction half a lookahead before a way-point and half a lookahead after it differ by more
+// than `corner`) the lookahead point stops at the way-point, so the robot drives into the corner
+// and turns there instead of cutting it. The projection only moves forward, so a path that
+// passes near itself is followed in order.
 class PurePursuit {
  public:
   PurePursuit(const PursuitOptions& options, double max_speed, double max_turn);
@@ -49,12 +53,16 @@ class PurePursuit {
  private:
   void Project(core::Vec2 p);
   core::Vec2 PointAt(double s) const;
+  // The arc length where the lookahead must stop: the next corner not yet reached, else the end.
+  double Horizon(core::Vec2 p);
 
   PursuitOptions options_;
   double max_speed_;
   double max_turn_;
   std::vector<core::Vec2> path_;
   std::vector<double> cumulative_;  // arc length at each point
+  std::vector<size_t> corners_;     // the way-points that are corners, in order
+  size_t next_corner_ = 0;
   size_t segment_ = 0;
   double progress_ = 0;
   double deviation_ = 0;

@@ -207,6 +207,10 @@ void RegisterFollowFlags(CLI::App* app, FollowOptions* o) {
   PursuitOptions& p = o->pursuit;
   app->add_option("--lookahead", p.lookahead, "Pure pursuit lookahead, m")->capture_default_str();
   app->add_option("--tolerance", p.tolerance, "Goal tolerance, m")->capture_default_str();
+  app->add_option("--corner", p.corner,
+                  "Turns sharper than this (rad) are driven into and turned on the spot")
+      ->capture_default_str()
+      ->check(Above(0));
   app->add_option("--duration", o->duration, "Simulated seconds at most (0: from the plan)")
       ->capture_default_str();
   app->add_option("--stall-time", o->stall_time, "Seconds without progress that make a stall")
