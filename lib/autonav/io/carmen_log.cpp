@@ -100,40 +100,54 @@ bool CarmenLogReader::Next(CarmenMessage* message) {
   return false;
 }
 
-bool CarmenLogReader::Parse(const std::string& name, CarmenMessage* m) {
-  const auto& f = fields_;
-  auto need = [&](size_t count, const std::string& layout) {
-    if (f.size() < count) {
-      Fail(name + ": " + std::to_string(f.size() - 1) + " fields, expected at least " +
-           std::to_string(count - 1) + " (" + layout + ")");
+// The fields of one line, read by position with errors that name the message and field.
+class CarmenLogReader::Fields {
+ public:
+  Fields(const CarmenLogReader& reader, const std::string& name) : r_(reader), name_(name) {}
+
+  void Need(size_t count, const std::string& layout) const {
+    const size_t have = r_.fields_.size();
+    if (have < count) {
+      r_.Fail(name_ + ": " + std::to_string(have - 1) + " fields, expected at least " +
+              std::to_string(count - 1) + " (" + layout + ")");
     }
-  };
-  auto num = [&](size_t k) {
+  }
+  double Number(size_t k) const {
+    const std::string_view f = r_.fields_[k];
     double v = 0;
-    auto [end, ec] = std::from_chars(f[k].data(), f[k].data() + f[k].size(), v);
-    if (ec != std::errc() || end != f[k].data() + f[k].size() || !std::isfinite(v)) {
-      Fail(name + ": field " + std::to_string(k) + " is not a number: '" + std::string(f[k]) + "'");
+    auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+    if (ec != std::errc() || end != f.data() + f.size() || !std::isfinite(v)) {
+      r_.Fail(name_ + ": field " + std::to_string(k) + " is not a number: '" + std::string(f) +
+              "'");
     }
     return v;
-  };
-  auto count = [&](size_t k) {
-    double v = num(k);
+  }
+  size_t Count(size_t k) const {
+    double v = Number(k);
     if (v < 0 || v > kMaxCount || v != std::floor(v)) {
-      Fail(name + ": field " + std::to_string(k) + " is not a count: '" + std::string(f[k]) + "'");
+      r_.Fail(name_ + ": field " + std::to_string(k) + " is not a count: '" +
+              std::string(r_.fields_[k]) + "'");
     }
     return static_cast<size_t>(v);
-  };
-  auto pose = [&](size_t k) { return core::Pose2{num(k), num(k + 1), num(k + 2)}; };
-  auto ranges = [&](size_t first, size_t n, core::LaserScan* s) {
+  }
+  core::Pose2 Pose(size_t k) const { return {Number(k), Number(k + 1), Number(k + 2)}; }
+  void Ranges(size_t first, size_t n, core::LaserScan* s) const {
     s->ranges.resize(n);
-    for (size_t k = 0; k < n; ++k) s->ranges[k] = num(first + k);
-  };
+    for (size_t k = 0; k < n; ++k) s->ranges[k] = Number(first + k);
+  }
 
+ private:
+  const CarmenLogReader& r_;
+  const std::string& name_;
+};
+
+bool CarmenLogReader::Parse(const std::string& name, CarmenMessage* m) {
+  const Fields f(*this, name);
   if (name == "PARAM") {
-    need(3, "name value");
+    f.Need(3, "name value");
     m->kind = CarmenMessage::Kind::kParam;
-    m->param_name = f[1];
-    m->param_value = f[2];
+    m->param_name = fields_[1];
+    m->param_value = fields_[2];
     double v;
     if (m->param_name == "robot_front_laser_max" && core::ParseDouble(m->param_value, &v) &&
         v > 0) {
@@ -141,61 +155,67 @@ bool CarmenLogReader::Parse(const std::string& name, CarmenMessage* m) {
     }
     return true;
   }
-  if (name == "ODOM" || name == "TRUEPOS") {
-    need(8, name == "ODOM" ? "x y theta tv rv accel timestamp"
-                           : "true pose, odometry pose, timestamp");
-    if (name == "ODOM") {
-      m->kind = CarmenMessage::Kind::kOdometry;
-      m->odometry = {num(7), pose(1), num(4), num(5), num(6)};
-    } else {
-      m->kind = CarmenMessage::Kind::kTruePos;
-      m->true_pose = {num(7), pose(1), pose(4)};
-    }
+  if (name == "ODOM") {
+    f.Need(8, "x y theta tv rv accel timestamp");
+    m->kind = CarmenMessage::Kind::kOdometry;
+    m->odometry = {f.Number(7), f.Pose(1), f.Number(4), f.Number(5), f.Number(6)};
     return true;
   }
-  core::LaserScan& s = m->laser;
+  if (name == "TRUEPOS") {
+    f.Need(8, "true pose, odometry pose, timestamp");
+    m->kind = CarmenMessage::Kind::kTruePos;
+    m->true_pose = {f.Number(7), f.Pose(1), f.Pose(4)};
+    return true;
+  }
   if (name == "FLASER") {
-    need(2, "num_readings");
-    size_t n = count(1);
-    need(2 + n + 7, std::to_string(n) + " ranges, laser pose, odometry pose, timestamp");
-    m->kind = CarmenMessage::Kind::kLaser;
-    ranges(2, n, &s);
-    s.start_angle = -std::numbers::pi / 2;
-    s.angular_resolution = FlaserAngularResolution(n);
-    s.fov = n > 0 ? (n - 1) * s.angular_resolution : 0;
-    s.max_range = front_laser_max_;
-    s.has_pose = true;
-    s.laser_pose = pose(2 + n);
-    s.robot_pose = pose(5 + n);
-    s.tv = s.rv = 0;
-    s.t = num(8 + n);
-    return true;
+    ParseFlaser(f, &m->laser);
+  } else if (name == "ROBOTLASER1" || name == "RAWLASER1") {
+    ParseLaser1(f, name == "ROBOTLASER1", &m->laser);
+  } else {
+    return false;
   }
-  if (name == "ROBOTLASER1" || name == "RAWLASER1") {
-    const bool robot = name == "ROBOTLASER1";
-    need(9, "laser_type start_angle fov resolution max_range accuracy remission_mode n");
-    size_t n = count(8);
-    need(10 + n, std::to_string(n) + " ranges, num_remissions");
-    size_t rem = count(9 + n);
-    size_t k = 10 + n + rem;  // the first field after the remissions
-    need(k + (robot ? 12 : 1),
+  m->kind = CarmenMessage::Kind::kLaser;
+  return true;
+}
+
+// FLASER n ranges... x y theta odom_x odom_y odom_theta timestamp host logger_timestamp
+void CarmenLogReader::ParseFlaser(const Fields& f, core::LaserScan* s) const {
+  f.Need(2, "num_readings");
+  const size_t n = f.Count(1);
+  f.Need(2 + n + 7, std::to_string(n) + " ranges, laser pose, odometry pose, timestamp");
+  f.Ranges(2, n, s);
+  s->start_angle = -std::numbers::pi / 2;
+  s->angular_resolution = FlaserAngularResolution(n);
+  s->fov = n > 0 ? (n - 1) * s->angular_resolution : 0;
+  s->max_range = front_laser_max_;
+  s->has_pose = true;
+  s->laser_pose = f.Pose(2 + n);
+  s->robot_pose = f.Pose(5 + n);
+  s->tv = s->rv = 0;
+  s->t = f.Number(8 + n);
+}
+
+// ROBOTLASER1 / RAWLASER1 type start fov resolution max accuracy remission_mode n ranges...
+// m remissions... then ROBOTLASER1: laser pose, robot pose, tv rv forward side turn; timestamp.
+void CarmenLogReader::ParseLaser1(const Fields& f, bool robot, core::LaserScan* s) const {
+  f.Need(9, "laser_type start_angle fov resolution max_range accuracy remission_mode n");
+  const size_t n = f.Count(8);
+  f.Need(10 + n, std::to_string(n) + " ranges, num_remissions");
+  const size_t k = 10 + n + f.Count(9 + n);  // the first field after the remissions
+  f.Need(k + (robot ? 12 : 1),
          robot ? "laser pose, robot pose, tv rv forward side turn, timestamp" : "timestamp");
-    m->kind = CarmenMessage::Kind::kLaser;
-    s.start_angle = num(2);
-    s.fov = num(3);
-    s.angular_resolution = num(4);
-    s.max_range = num(5);
-    s.accuracy = num(6);
-    ranges(9, n, &s);
-    s.has_pose = robot;
-    s.laser_pose = robot ? pose(k) : core::Pose2{};
-    s.robot_pose = robot ? pose(k + 3) : core::Pose2{};
-    s.tv = robot ? num(k + 6) : 0;
-    s.rv = robot ? num(k + 7) : 0;
-    s.t = num(robot ? k + 11 : k);
-    return true;
-  }
-  return false;
+  s->start_angle = f.Number(2);
+  s->fov = f.Number(3);
+  s->angular_resolution = f.Number(4);
+  s->max_range = f.Number(5);
+  s->accuracy = f.Number(6);
+  f.Ranges(9, n, s);
+  s->has_pose = robot;
+  s->laser_pose = robot ? f.Pose(k) : core::Pose2{};
+  s->robot_pose = robot ? f.Pose(k + 3) : core::Pose2{};
+  s->tv = robot ? f.Number(k + 6) : 0;
+  s->rv = robot ? f.Number(k + 7) : 0;
+  s->t = f.Number(robot ? k + 11 : k);
 }
 
 CarmenLogInput::CarmenLogInput(const std::string& path)

@@ -48,7 +48,10 @@ class CarmenLogReader {
   long long skipped() const { return skipped_; }  // unknown-message lines
 
  private:
+  class Fields;
   bool Parse(const std::string& name, CarmenMessage* m);
+  void ParseFlaser(const Fields& f, core::LaserScan* scan) const;
+  void ParseLaser1(const Fields& f, bool robot, core::LaserScan* scan) const;
   [[noreturn]] void Fail(const std::string& what) const;
 
   std::istream& in_;

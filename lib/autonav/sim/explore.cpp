@@ -26,6 +26,32 @@ void EchoPoints(const Simulator& sim, std::vector<core::Vec2>* points) {
   }
 }
 
+// Steps the policy's commands until the coverage is reached, the policy is done or time is up.
+ExploreEnd Run(const ExploreOptions& options, ExplorePolicy* policy, ExploreMap* map,
+               Simulator* sim) {
+  std::vector<core::Vec2> points;
+  EchoPoints(*sim, &points);
+  bool new_scan = true, blocked = false;
+  double next_progress = 1;
+  while (true) {
+    if (map->coverage() >= options.coverage) return ExploreEnd::kCoverage;
+    if (sim->time() >= options.duration - 1e-9) return ExploreEnd::kDuration;
+    PolicyInput in{sim->time(), sim->truth(), new_scan ? &sim->scan() : nullptr,
+                   &points,     blocked,      map};
+    Decision d = policy->Decide(in);
+    if (d.done) return ExploreEnd::kExplored;
+    Simulator::Events e = sim->Step(d.command.v, d.command.w);
+    map->MarkFootprint(sim->truth().position(), options.sim.robot.radius);
+    new_scan = e.scan;
+    blocked = e.blocked;
+    if (new_scan) EchoPoints(*sim, &points);
+    if (options.progress && sim->time() >= next_progress) {
+      options.progress(sim->time(), map->coverage());
+      next_progress += 1;
+    }
+  }
+}
+
 }  // namespace
 
 std::string ExploreEndName(ExploreEnd end) {
@@ -59,37 +85,8 @@ ExploreResult Explore(const ExploreOptions& options, const grid::Map& world,
   Simulator sim(options.sim, w, start, log, truth, &map);
   sim.Start();
   map.MarkFootprint(start.position(), options.sim.robot.radius);
-  std::vector<core::Vec2> points;
-  EchoPoints(sim, &points);
   ExploreResult result;
-  bool new_scan = true, blocked = false;
-  double next_progress = 1;
-  while (true) {
-    if (map.coverage() >= options.coverage) {
-      result.end = ExploreEnd::kCoverage;
-      break;
-    }
-    if (sim.time() >= options.duration - 1e-9) {
-      result.end = ExploreEnd::kDuration;
-      break;
-    }
-    PolicyInput in{sim.time(), sim.truth(), new_scan ? &sim.scan() : nullptr,
-                   &points,    blocked,     &map};
-    Decision d = policy->Decide(in);
-    if (d.done) {
-      result.end = ExploreEnd::kExplored;
-      break;
-    }
-    Simulator::Events e = sim.Step(d.command.v, d.command.w);
-    map.MarkFootprint(sim.truth().position(), options.sim.robot.radius);
-    new_scan = e.scan;
-    blocked = e.blocked;
-    if (new_scan) EchoPoints(sim, &points);
-    if (options.progress && sim.time() >= next_progress) {
-      options.progress(sim.time(), map.coverage());
-      next_progress += 1;
-    }
-  }
+  result.end = Run(options, policy.get(), &map, &sim);
   result.time = sim.time();
   result.coverage = map.coverage();
   result.reachable_cells = map.reachable_cells();

@@ -35,8 +35,9 @@ core::Pose2 PlanStart(const core::Plan& plan) {
   return start;
 }
 
-FollowResult Follow(const FollowOptions& options, const grid::Map& world, const core::Plan& plan,
-                    const core::Pose2& start, io::CarmenLogWriter* log, core::Trajectory* truth) {
+namespace {
+
+void CheckInputs(const FollowOptions& options, const core::Plan& plan) {
   options.sim.Validate();
   options.pursuit.Validate();
   if (plan.points.size() < 2) {
@@ -46,6 +47,60 @@ FollowResult Follow(const FollowOptions& options, const grid::Map& world, const 
   }
   if (!(options.duration >= 0)) throw core::UsageError("--duration must be >= 0");
   if (!(options.stall_time > 0)) throw core::UsageError("--stall-time must be positive");
+}
+
+// Steps until the goal, a collision ahead, a stall or the time limit; says which and where.
+void Drive(const FollowOptions& options, const World& w, core::Vec2 goal, double duration,
+           PurePursuit* pursuit, Simulator* sim, FollowResult* result) {
+  using core::FormatFixed;
+  double best_left = core::Distance(sim->truth().position(), goal) + pursuit->length();
+  double best_time = 0, next_progress = 1;
+  while (true) {
+    Velocity cmd = pursuit->Control(options.steer_by_odometry ? sim->odometry() : sim->truth());
+    result->max_deviation = std::max(result->max_deviation, pursuit->deviation());
+    if (pursuit->arrived()) {
+      result->end = FollowEnd::kGoal;
+      return;
+    }
+    const core::Vec2 here = sim->truth().position();
+    const std::string to_goal = FormatFixed(core::Distance(here, goal), 3) + " m from the goal";
+    if (sim->time() >= duration - 1e-9) {
+      result->end = FollowEnd::kTimeout;
+      result->message = "time is up after " + FormatFixed(sim->time(), 1) + " s at " +
+                        PointText(here) + ", " + to_goal;
+      return;
+    }
+    if (sim->Step(cmd.v, cmd.w).blocked) {
+      result->end = FollowEnd::kCollision;
+      result->message = "collision at " + PointText(here) + " after " +
+                        FormatFixed(sim->time(), 2) + " s: the robot (radius " +
+                        FormatFixed(options.sim.robot.radius) + " m) would touch " +
+                        w.DescribeObstacle(here);
+      return;
+    }
+    // Progress: the path still to go plus the distance to it, which shrinks as the robot moves on.
+    const double left = pursuit->length() - pursuit->progress() + pursuit->deviation();
+    if (left < best_left - 0.05) {
+      best_left = left;
+      best_time = sim->time();
+    } else if (sim->time() - best_time > options.stall_time) {
+      result->end = FollowEnd::kStall;
+      result->message = "stalled at " + PointText(sim->truth().position()) + ": no progress for " +
+                        FormatFixed(options.stall_time) + " s, " + to_goal;
+      return;
+    }
+    if (options.progress && sim->time() >= next_progress) {
+      options.progress(sim->time(), core::Distance(sim->truth().position(), goal));
+      next_progress += 1;
+    }
+  }
+}
+
+}  // namespace
+
+FollowResult Follow(const FollowOptions& options, const grid::Map& world, const core::Plan& plan,
+                    const core::Pose2& start, io::CarmenLogWriter* log, core::Trajectory* truth) {
+  CheckInputs(options, plan);
   World w(world, options.sim.robot.radius);
   w.CheckStart(start.position(), "--start");
   PurePursuit pursuit(options.pursuit, options.sim.robot.max_speed, options.sim.robot.max_turn);
@@ -53,57 +108,13 @@ FollowResult Follow(const FollowOptions& options, const grid::Map& world, const 
   const double duration = options.duration > 0
                               ? options.duration
                               : 60 + 4 * pursuit.length() / options.sim.robot.max_speed;
-
   if (log && !options.header.empty()) log->Comment(options.header);
   Simulator sim(options.sim, w, start, log, truth);
   sim.Start();
   FollowResult result;
   result.plan_length = pursuit.length();
   const core::Vec2 goal = plan.points.back();
-  double best_left = core::Distance(start.position(), goal) + pursuit.length();
-  double best_time = 0, next_progress = 1;
-  while (true) {
-    const core::Pose2 pose = options.steer_by_odometry ? sim.odometry() : sim.truth();
-    Velocity cmd = pursuit.Control(pose);
-    result.max_deviation = std::max(result.max_deviation, pursuit.deviation());
-    if (pursuit.arrived()) {
-      result.end = FollowEnd::kGoal;
-      break;
-    }
-    const core::Vec2 here = sim.truth().position();
-    if (sim.time() >= duration - 1e-9) {
-      result.end = FollowEnd::kTimeout;
-      result.message = "time is up after " + core::FormatFixed(sim.time(), 1) + " s at " +
-                       PointText(here) + ", " + core::FormatFixed(core::Distance(here, goal), 3) +
-                       " m from the goal";
-      break;
-    }
-    if (sim.Step(cmd.v, cmd.w).blocked) {
-      result.end = FollowEnd::kCollision;
-      result.message = "collision at " + PointText(here) + " after " +
-                       core::FormatFixed(sim.time(), 2) + " s: the robot (radius " +
-                       core::FormatFixed(options.sim.robot.radius) + " m) would touch " +
-                       w.DescribeObstacle(here);
-      break;
-    }
-    // Progress: the path still to go plus the distance to it, which shrinks as the robot moves on.
-    const double left = pursuit.length() - pursuit.progress() + pursuit.deviation();
-    if (left < best_left - 0.05) {
-      best_left = left;
-      best_time = sim.time();
-    } else if (sim.time() - best_time > options.stall_time) {
-      result.end = FollowEnd::kStall;
-      result.message = "stalled at " + PointText(sim.truth().position()) + ": no progress for " +
-                       core::FormatFixed(options.stall_time) + " s, " +
-                       core::FormatFixed(core::Distance(sim.truth().position(), goal), 3) +
-                       " m from the goal";
-      break;
-    }
-    if (options.progress && sim.time() >= next_progress) {
-      options.progress(sim.time(), core::Distance(sim.truth().position(), goal));
-      next_progress += 1;
-    }
-  }
+  Drive(options, w, goal, duration, &pursuit, &sim, &result);
   result.time = sim.time();
   result.distance = sim.distance();
   result.goal_error = core::Distance(sim.truth().position(), goal);
