@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 PACKAGES := cmake g++ make pkg-config libz3-dev z3 cvc5 libgmp-dev libeigen3-dev libcli11-dev \
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libgtest-dev libgmock-dev \
-  libyaml-cpp-dev libbenchmark-dev clang-format python3
+  libyaml-cpp-dev libbenchmark-dev zlib1g-dev clang-format python3
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: all setup build test unit golden golden-update demo bench format clean
