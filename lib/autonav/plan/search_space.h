@@ -3,8 +3,13 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <memory>
+#include <new>
 #include <vector>
+
+#include <sys/mman.h>
 
 #include "autonav/plan/grid_graph.h"
 
@@ -25,9 +30,9 @@ class SearchSpace {
 
   // Sizes the arrays for `n` ids and starts a new search.
   void NewSearch(size_t n) {
-    if (nodes_.size() < n) nodes_.resize(n, Node{0, kNone, 0});
+    if (size_ < n) Allocate(n);
     if (++generation_ >= (1u << 31)) {  // about to wrap: forget every old record once
-      for (Node& node : nodes_) node.stamp = 0;
+      for (size_t k = 0; k < size_; ++k) nodes_[k].stamp = 0;
       generation_ = 1;
     }
     open_stamp_ = 2 * generation_;
@@ -44,37 +49,61 @@ class SearchSpace {
   std::vector<NodeId> PathTo(NodeId goal) const;
 
  private:
-  std::vector<Node> nodes_;
+  // Jumps and long searches touch nodes all over the map, so the array asks for huge pages:
+  // one TLB entry then covers 2 MB of it.
+  void Allocate(size_t n);
+  struct FreeNodes {
+    void operator()(Node* p) const { std::free(p); }
+  };
+  std::unique_ptr<Node[], FreeNodes> nodes_;
+  size_t size_ = 0;
   uint32_t generation_ = 0;
   uint32_t open_stamp_ = 0;
 };
 
-// A 4-ary min-heap of open nodes keyed by f, ties broken towards larger g (deeper nodes first,
-// which saves many expansions on open ground). A lowered key is pushed again (lazy deletion):
+// The open list: a 4-ary min-heap keyed by f, ties broken towards larger g (deeper nodes first,
+// which saves many expansions on open ground), in front of it a stack of entries that tie with
+// the current minimum. A lowered key is pushed again (lazy deletion):
 // the best entry of a node comes out first, and Pop() skips the later, stale ones because their
 // node is closed by then. No per-node heap positions to keep, so sifting touches only the heap.
 class OpenList {
  public:
   explicit OpenList(SearchSpace* space) : space_(space) {}
-  void Clear() { heap_.clear(); }
+  void Clear() {
+    heap_.clear();
+    stack_.clear();
+    floor_ = -std::numeric_limits<double>::infinity();
+  }
 
   void Push(double f, double g, NodeId id) {
+    if (f <= floor_) {  // as good as the best: no need to sift it into the heap
+      stack_.push_back({f, static_cast<float>(g), id});
+      return;
+    }
     heap_.push_back({f, static_cast<float>(g), id});
     SiftUp(heap_.size() - 1);
   }
   // Takes the best open node and closes it; false when there is none.
   bool Pop(NodeId* id) {
-    while (!heap_.empty()) {
-      const NodeId top = heap_.front().id;
-      const Entry last = heap_.back();
-      heap_.pop_back();
-      if (!heap_.empty()) SiftDown(last);
+    while (true) {
+      NodeId top;
+      if (!stack_.empty()) {
+        top = stack_.back().id;
+        stack_.pop_back();
+      } else if (!heap_.empty()) {
+        top = heap_.front().id;
+        floor_ = heap_.front().f;
+        const Entry last = heap_.back();
+        heap_.pop_back();
+        if (!heap_.empty()) SiftDown(last);
+      } else {
+        return false;
+      }
       if (space_->Closed(top)) continue;
       space_->Close(top);
       *id = top;
       return true;
     }
-    return false;
   }
 
  private:
@@ -119,7 +148,24 @@ class OpenList {
 
   SearchSpace* space_;
   std::vector<Entry> heap_;
+  // Entries with f no larger than that of the last heap minimum, newest first: with a consistent
+  // heuristic most successors tie with their parent's f (every step straight at the goal), and
+  // these skip the heap altogether.
+  std::vector<Entry> stack_;
+  double floor_ = -std::numeric_limits<double>::infinity();
 };
+
+inline void SearchSpace::Allocate(size_t n) {
+  constexpr size_t kHuge = size_t{2} << 20;
+  const size_t bytes = (n * sizeof(Node) + kHuge - 1) / kHuge * kHuge;
+  Node* p = static_cast<Node*>(std::aligned_alloc(kHuge, bytes));
+  if (p == nullptr) throw std::bad_alloc();
+  madvise(p, bytes, MADV_HUGEPAGE);  // a hint; without it the pages are just small
+  for (size_t k = 0; k < n; ++k) p[k] = Node{0, kNone, 0};
+  nodes_.reset(p);
+  size_ = n;
+  generation_ = 0;
+}
 
 inline std::vector<NodeId> SearchSpace::PathTo(NodeId goal) const {
   std::vector<NodeId> path;
