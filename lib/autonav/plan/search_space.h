@@ -76,7 +76,7 @@ class OpenList {
   }
 
   void Push(double f, double g, NodeId id) {
-    if (f <= floor_) {  // as good as the best: no need to sift it into the heap
+    if (f == floor_) {  // ties with the best: no need to sift it into the heap
       stack_.push_back({f, static_cast<float>(g), id});
       return;
     }
@@ -87,9 +87,18 @@ class OpenList {
   bool Pop(NodeId* id) {
     while (true) {
       NodeId top;
-      if (!stack_.empty()) {
+      if (!stack_.empty() && (heap_.empty() || heap_.front().f >= floor_)) {
         top = stack_.back().id;
         stack_.pop_back();
+      } else if (!stack_.empty()) {
+        // Something better than the floor came in (an inconsistent heuristic, such as weighted
+        // A*, or rounding): the stack goes back into the heap.
+        for (const Entry& e : stack_) {
+          heap_.push_back(e);
+          SiftUp(heap_.size() - 1);
+        }
+        stack_.clear();
+        continue;
       } else if (!heap_.empty()) {
         top = heap_.front().id;
         floor_ = heap_.front().f;
@@ -148,7 +157,7 @@ class OpenList {
 
   SearchSpace* space_;
   std::vector<Entry> heap_;
-  // Entries with f no larger than that of the last heap minimum, newest first: with a consistent
+  // Entries whose f equals that of the last heap minimum, newest first: with a consistent
   // heuristic most successors tie with their parent's f (every step straight at the goal), and
   // these skip the heap altogether.
   std::vector<Entry> stack_;
