@@ -28,18 +28,18 @@ build: $(BUILD)/Makefile
 	cmake --build $(BUILD) -j $(JOBS)
 
 test: setup
-	$(MAKE) build
+	$(MAKE) --no-print-directory build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 golden-update: build
 	bash tests/golden/update.sh $(BUILD)/bin
 
 demo: setup
-	$(MAKE) build
+	$(MAKE) --no-print-directory build
 	PATH=$(CURDIR)/$(BUILD)/bin:$$PATH bash examples/pipeline.sh out/demo
 
 bench: setup
-	$(MAKE) build
+	$(MAKE) --no-print-directory build
 	PATH=$(CURDIR)/$(BUILD)/bin:$$PATH bash bench/run.sh out/bench
 
 format:
