@@ -4,18 +4,7 @@
 # SMT-LIB file; each answer is extracted and checked against the map.
 # usage: examples/other-solver.sh [OUT_DIR] [MAP START GOAL STEPS MAX_STEP INFLATE]
 set -euo pipefail
-out=${1:-out/other-solver}
-map=${2:-maps/environment-1.yaml}
-start=${3:-1,1}
-goal=${4:-9,9}
-steps=${5:-8}
-max_step=${6:-2}
-inflate=${7:-0.2}
-mkdir -p "$out"
-
-an-analyze "$map" -o "$out/obstacles.csv"
-an-encode "$out/obstacles.csv" --start "$start" --goal "$goal" --steps "$steps" \
-  --max-step "$max_step" --inflate "$inflate" -o "$out/plan.smt2"
+source "$(dirname "$0")/query.sh"
 
 an-solve "$out/plan.smt2" -o "$out/response-builtin.txt"
 z3 "$out/plan.smt2" >"$out/response-z3.txt"      # the plain solver binaries, no autonav wrapper

@@ -5,18 +5,7 @@
 #       -> an-extract -> plan.csv -> an-check (against the map itself) -> an-render -> plan.png
 # usage: examples/pipeline.sh [OUT_DIR] [MAP START GOAL STEPS MAX_STEP INFLATE]
 set -euo pipefail
-out=${1:-out/pipeline}
-map=${2:-maps/environment-1.yaml}
-start=${3:-1,1}
-goal=${4:-9,9}
-steps=${5:-8}
-max_step=${6:-2}
-inflate=${7:-0.2}
-mkdir -p "$out"
-
-an-analyze "$map" -o "$out/obstacles.csv"
-an-encode "$out/obstacles.csv" --start "$start" --goal "$goal" --steps "$steps" \
-  --max-step "$max_step" --inflate "$inflate" -o "$out/plan.smt2"
+source "$(dirname "$0")/query.sh"
 an-solve "$out/plan.smt2" -o "$out/response.txt"
 an-extract "$out/plan.smt2" "$out/response.txt" -o "$out/plan.csv"
 an-check "$map" "$out/plan.csv" --inflate "$inflate" --start "$start" --goal "$goal"
