@@ -32,6 +32,31 @@ void CheckQuery(const io::ScenQuery& q, const grid::Map& map, const std::string&
   }
 }
 
+// One timed query; bfs is also checked against the fewest steps (outside the timing).
+io::ScenResult RunQuery(Planner& planner, const GridGraph& graph, const io::ScenQuery& q,
+                        double tolerance, bool bfs) {
+  const grid::Map& map = graph.map();
+  const int sj = GridRow(map, q.start_y), gj = GridRow(map, q.goal_y);
+  const Query query{map.CellCenter(q.start_x, sj), map.CellCenter(q.goal_x, gj)};
+  auto t0 = std::chrono::steady_clock::now();
+  PlanResult r = planner.Solve(query);
+  io::ScenResult row;
+  row.time_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  row.source = &q;
+  row.status = StatusName(r.status);
+  row.length = r.length;
+  row.steps = r.steps;
+  row.expansions = r.expansions;
+  row.generated = r.generated;
+  const bool solved = r.status == Status::kSolved;
+  row.optimal = solved && std::abs(r.length - q.optimum) <= tolerance;
+  if (bfs) {
+    row.min_steps = FewestSteps(graph, graph.Id(q.start_x, sj), graph.Id(q.goal_x, gj));
+  }
+  return row;
+}
+
 }  // namespace
 
 ScenarioReport RunScenario(const ScenarioOptions& options, const io::Scenario& scenario,
@@ -55,35 +80,19 @@ ScenarioReport RunScenario(const ScenarioOptions& options, const io::Scenario& s
   double ratio_sum = 0;
   for (size_t k = 0; k < scenario.queries.size(); ++k) {
     const io::ScenQuery& q = scenario.queries[k];
-    const int sj = GridRow(map, q.start_y), gj = GridRow(map, q.goal_y);
-    const Query query{map.CellCenter(q.start_x, sj), map.CellCenter(q.goal_x, gj)};
-    auto t0 = std::chrono::steady_clock::now();
-    PlanResult r = planner->Solve(query);
-    double us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    io::ScenResult row;
+    io::ScenResult row = RunQuery(*planner, graph, q, options.tolerance, bfs);
     row.query = static_cast<int>(k);
-    row.source = &q;
-    row.status = StatusName(r.status);
-    row.length = r.length;
-    row.steps = r.steps;
-    row.expansions = r.expansions;
-    row.generated = r.generated;
-    row.time_us = us;
-    const bool solved = r.status == Status::kSolved;
-    const bool length_optimal = solved && std::abs(r.length - q.optimum) <= options.tolerance;
-    row.optimal = length_optimal;
-    if (bfs) {
-      row.min_steps = FewestSteps(graph, graph.Id(q.start_x, sj), graph.Id(q.goal_x, gj));
-      row.optimal = solved && r.steps == row.min_steps;
-      report.fewest_steps += row.optimal;
-    }
+    const bool solved = row.status == StatusName(Status::kSolved);
     report.queries += 1;
     report.solved += solved;
-    report.optimal += length_optimal;
-    if (solved) ratio_sum += q.optimum > 0 ? r.length / q.optimum : 1.0;
-    report.total_us += us;
-    report.total_expanded += r.expansions;
+    report.optimal += row.optimal;
+    if (bfs) {  // for bfs, "optimal" in the per-query report means the fewest steps
+      row.optimal = solved && row.steps == row.min_steps;
+      report.fewest_steps += row.optimal;
+    }
+    if (solved) ratio_sum += q.optimum > 0 ? row.length / q.optimum : 1.0;
+    report.total_us += row.time_us;
+    report.total_expanded += row.expansions;
     report.results.push_back(row);
   }
   report.mean_ratio = report.solved ? ratio_sum / report.solved : 0;
