@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# make bench: the SMT pipeline's Table 1 on the example worlds (never part of make test).
+# make bench: the paper's Table 1 on the example worlds (never part of make test):
+# the SMT encodings on three solvers, then SMT beside the classical planners.
 set -euo pipefail
 out=${1:-out/bench}
 here=$(dirname "$0")
-mkdir -p "$out/environment-1"
+mkdir -p "$out/environment-1" "$out/compare"
 python3 "$here/smt_table.py" "$here/pairs-environment-1.txt" "$out/environment-1" --reps 3 --timeout 60
 cat "$out/environment-1/table.md"
+for world in environment-1 environment-2; do
+  python3 "$here/compare.py" "$here/pairs-$world.txt" "$out/compare/$world" --reps 3
+  cat "$out/compare/$world/compare.md"
+done
