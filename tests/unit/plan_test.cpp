@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "autonav/check/plan_checker.h"
@@ -77,19 +78,28 @@ TEST(ClearanceTest, MatchesBruteForceDistanceToSquares) {
   }
 }
 
+// Small dense maps and large sparse ones (where whole 16 x 16 blocks are skipped), segments and
+// points, radius 0 and not.
 TEST(ClearanceTest, SegmentTestAgreesWithAnCheck) {
   std::mt19937 rng(11);
-  grid::Map map = RandomMap(&rng, 30, 20, 0.05, 0.1);
-  Clearance c(map, true, 0.6);
-  std::uniform_real_distribution<double> x(0, 3), y(0, 2), radius(0, 0.35);
-  for (int k = 0; k < 4000; ++k) {
-    Vec2 a{x(rng), y(rng)}, b{x(rng), y(rng)};
-    if (k % 4 == 0) b = a;  // points too
-    double r = k % 5 == 0 ? 0 : radius(rng);
-    check::CheckOptions o;
-    o.inflate = r;
-    bool expected = check::CheckPlan(map, core::Plan{{a, b}}, o).verdict == check::Verdict::kValid;
-    ASSERT_EQ(c.SegmentClear(a, b, r), expected) << k << " r=" << r;
+  for (auto [w, h, density] : {std::tuple{30, 20, 0.05}, std::tuple{130, 90, 0.002}}) {
+    grid::Map map = RandomMap(&rng, w, h, density, 0.1);
+    Clearance c(map, true, 0.6);
+    std::uniform_real_distribution<double> x(0, w * 0.1), y(0, h * 0.1), radius(0, 0.35);
+    int valid = 0;
+    for (int k = 0; k < 4000; ++k) {
+      Vec2 a{x(rng), y(rng)}, b{x(rng), y(rng)};
+      if (k % 4 == 0) b = a;  // points too
+      double r = k % 5 == 0 ? 0 : radius(rng);
+      check::CheckOptions o;
+      o.inflate = r;
+      bool expected =
+          check::CheckPlan(map, core::Plan{{a, b}}, o).verdict == check::Verdict::kValid;
+      ASSERT_EQ(c.SegmentClear(a, b, r), expected) << w << "x" << h << " " << k << " r=" << r;
+      valid += expected;
+    }
+    EXPECT_GT(valid, 400);  // both verdicts are well represented
+    EXPECT_LT(valid, 3600);
   }
 }
 

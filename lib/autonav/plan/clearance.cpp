@@ -19,6 +19,43 @@ constexpr double kTieCells = 1e-9;
 // Squared distance, in cells, along one axis from a cell centre to a cell square n cells away.
 inline float AxisTerm(int n) { return n == 0 ? 0.0f : (n - 0.5f) * (n - 0.5f); }
 
+// Squared distance from segment a-b to the closed rectangle r: 0 when they meet, else the least
+// of the end points' distances to r and the corners' distances to the segment (the closest pair
+// of two disjoint convex shapes has a vertex of one of them). The same value as
+// core::SegmentRectDistance squared, without its square roots.
+double SegmentRectDistance2(core::Vec2 a, core::Vec2 b, const core::Rect& r) {
+  double t0 = 0, t1 = 1;
+  const double p[2] = {a.x, a.y}, d[2] = {b.x - a.x, b.y - a.y};
+  const double lo[2] = {r.xmin, r.ymin}, hi[2] = {r.xmax, r.ymax};
+  bool meets = true;
+  for (int k = 0; k < 2 && meets; ++k) {
+    if (d[k] == 0) {
+      meets = p[k] >= lo[k] && p[k] <= hi[k];
+      continue;
+    }
+    double u = (lo[k] - p[k]) / d[k], v = (hi[k] - p[k]) / d[k];
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+    meets = t0 <= t1;
+  }
+  if (meets) return 0;
+  auto point_rect = [&](core::Vec2 q) {
+    double dx = std::max({r.xmin - q.x, 0.0, q.x - r.xmax});
+    double dy = std::max({r.ymin - q.y, 0.0, q.y - r.ymax});
+    return dx * dx + dy * dy;
+  };
+  const double ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
+  auto corner_segment = [&](double cx, double cy) {
+    double t = len2 > 0 ? std::clamp(((cx - a.x) * ex + (cy - a.y) * ey) / len2, 0.0, 1.0) : 0;
+    double dx = a.x + t * ex - cx, dy = a.y + t * ey - cy;
+    return dx * dx + dy * dy;
+  };
+  return std::min({point_rect(a), point_rect(b), corner_segment(r.xmin, r.ymin),
+                   corner_segment(r.xmax, r.ymin), corner_segment(r.xmax, r.ymax),
+                   corner_segment(r.xmin, r.ymax)});
+}
+
 double PointRectDistance(core::Vec2 p, const core::Rect& r) {
   double dx = std::max({r.xmin - p.x, 0.0, p.x - r.xmax});
   double dy = std::max({r.ymin - p.y, 0.0, p.y - r.ymax});
@@ -75,6 +112,16 @@ void Clearance::Compute() {
       dist2_[Index(i, j)] = std::min(best, cap2);
     }
   }
+  blocks_x_ = (w + kBlock - 1) / kBlock;
+  blocks_y_ = (h + kBlock - 1) / kBlock;
+  block_min2_.assign(static_cast<size_t>(blocks_x_) * blocks_y_,
+                     std::numeric_limits<float>::infinity());
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      float& m = block_min2_[static_cast<size_t>(j / kBlock) * blocks_x_ + i / kBlock];
+      m = std::min(m, blocked_[Index(i, j)] ? 0.0f : dist2_[Index(i, j)]);
+    }
+  }
 }
 
 double Clearance::At(int i, int j) const {
@@ -93,30 +140,55 @@ bool Clearance::SegmentClear(core::Vec2 a, core::Vec2 b, double r) const {
   const core::Vec2 o = map_.origin();
   // Walk the cells the segment touches. A point of a cell is within half a diagonal of its
   // centre, so the centre distance classifies most cells at once: safe, or surely colliding.
-  // Only the rows near the cells in between need the exact row test.
+  // Only the rows near the cells in between need the exact row test. Blocks of cells whose
+  // every cell is safe are crossed without visiting their cells.
   const double rc = r / res;
   const double safe = rc + std::sqrt(0.5) + 2 * kTieCells;
-  const float safe2 = static_cast<float>(safe * safe);
+  const float safe2 = r > 0 ? static_cast<float>(safe * safe) : 0.1f;  // r = 0: no blocked cell
   const double hit = rc - std::sqrt(0.5) - 2 * kTieCells;
   const float hit2 = hit > 0 ? static_cast<float>(hit * hit) : -1.0f;
   const int span = static_cast<int>(std::ceil(rc)) + 1;
   std::vector<std::pair<int, int>> rows;  // row intervals to test exactly, merged as they come
-  bool clear = ForEachCellOnSegment(
-      (a.x - o.x) / res, (a.y - o.y) / res, (b.x - o.x) / res, (b.y - o.y) / res, kTieCells,
-      [&](int i, int j) {
-        if (!map_.InBounds(i, j)) return true;  // outside the map nothing blocks (an-check)
-        if (Blocked(i, j)) return false;
-        if (r <= 0) return true;  // touching no blocked cell is the whole test
-        const float d2 = dist2_[Index(i, j)];
-        if (d2 >= safe2) return true;
-        if (d2 < hit2) return false;
-        const int lo = j - span, hi = j + span;
-        if (!rows.empty() && lo <= rows.back().second + 1 && hi >= rows.back().first - 1) {
-          rows.back() = {std::min(lo, rows.back().first), std::max(hi, rows.back().second)};
-        } else {
-          rows.emplace_back(lo, hi);
+  auto cell = [&](int i, int j) {
+    if (!map_.InBounds(i, j)) return true;  // outside the map nothing blocks (an-check)
+    if (Blocked(i, j)) return false;
+    if (r <= 0) return true;  // touching no blocked cell is the whole test
+    const float d2 = dist2_[Index(i, j)];
+    if (d2 >= safe2) return true;
+    if (d2 < hit2) return false;
+    const int lo = j - span, hi = j + span;
+    if (!rows.empty() && lo <= rows.back().second + 1 && hi >= rows.back().first - 1) {
+      rows.back() = {std::min(lo, rows.back().first), std::max(hi, rows.back().second)};
+    } else {
+      rows.emplace_back(lo, hi);
+    }
+    return true;
+  };
+  const double ax = (a.x - o.x) / res, ay = (a.y - o.y) / res;
+  const double bx = (b.x - o.x) / res, by = (b.y - o.y) / res;
+  const double k = kBlock;
+  bool clear =
+      ForEachCellOnSegment(ax / k, ay / k, bx / k, by / k, kTieCells / k, [&](int i, int j) {
+        if (i < 0 || j < 0 || i >= blocks_x_ || j >= blocks_y_) return true;
+        if (block_min2_[static_cast<size_t>(j) * blocks_x_ + i] >= safe2) return true;
+        // The piece of the segment within this block (grown by the tie), cell by cell.
+        double t0 = 0, t1 = 1;
+        const double p[2] = {ax, ay}, d[2] = {bx - ax, by - ay};
+        const double lo[2] = {i * k - 2 * kTieCells, j * k - 2 * kTieCells};
+        const double hi[2] = {(i + 1) * k + 2 * kTieCells, (j + 1) * k + 2 * kTieCells};
+        for (int m = 0; m < 2; ++m) {
+          if (d[m] == 0) {
+            if (p[m] < lo[m] || p[m] > hi[m]) return true;
+            continue;
+          }
+          double u = (lo[m] - p[m]) / d[m], v = (hi[m] - p[m]) / d[m];
+          if (u > v) std::swap(u, v);
+          t0 = std::max(t0, u);
+          t1 = std::min(t1, v);
         }
-        return true;
+        if (t0 > t1) return true;
+        return ForEachCellOnSegment(ax + t0 * d[0], ay + t0 * d[1], ax + t1 * d[0], ay + t1 * d[1],
+                                    kTieCells, cell);
       });
   if (!clear) return false;
   for (auto [first, last] : rows) {
@@ -136,9 +208,9 @@ bool Clearance::RowsClear(core::Vec2 a, core::Vec2 b, double r, int first, int l
   const int w = map_.width();
   const int j0 = std::max({0, first, static_cast<int>(std::floor(ylo - reach)) - 1});
   const int j1 = std::min({map_.height() - 1, last, static_cast<int>(std::floor(yhi + reach)) + 1});
+  const double limit = r + kTieCells * res, limit2 = limit * limit;
   auto collides = [&](int i, int j) {
-    return i >= 0 && i < w &&
-           core::SegmentRectDistance(a, b, map_.CellRect(i, j)) < r + kTieCells * res;
+    return i >= 0 && i < w && SegmentRectDistance2(a, b, map_.CellRect(i, j)) < limit2;
   };
   for (int j = j0; j <= j1; ++j) {
     // The gap between the segment and this row's band bounds every distance in the row.

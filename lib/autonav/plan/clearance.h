@@ -53,9 +53,12 @@ class Clearance {
   double cap_;
   int cap_cells_;
   std::vector<uint8_t> blocked_;
-  std::vector<float> dist2_;  // squared distance in cell units, capped
-  std::vector<int> left_;     // per cell: the nearest blocked column at or left of it, or -1
-  std::vector<int> right_;    // at or right of it, or width
+  std::vector<float> dist2_;         // squared distance in cell units, capped
+  static constexpr int kBlock = 16;  // cells per side of a block in block_min2_
+  int blocks_x_ = 0, blocks_y_ = 0;
+  std::vector<float> block_min2_;  // per block: the least dist2_ of its cells (0 if one is blocked)
+  std::vector<int> left_;          // per cell: the nearest blocked column at or left of it, or -1
+  std::vector<int> right_;         // at or right of it, or width
 };
 
 }  // namespace autonav::plan

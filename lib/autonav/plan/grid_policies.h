@@ -73,7 +73,10 @@ class ChebyshevHeuristic {
 class EuclideanHeuristic {
  public:
   EuclideanHeuristic(const GridGraph& graph, NodeId goal) : delta_(graph, goal) {}
-  double operator()(NodeId id) const { return std::hypot(delta_.Dx(id), delta_.Dy(id)); }
+  double operator()(NodeId id) const {
+    const double dx = delta_.Dx(id), dy = delta_.Dy(id);
+    return std::sqrt(dx * dx + dy * dy);
+  }
 
  private:
   GoalDelta delta_;

@@ -4,6 +4,7 @@
 // lazy=1 it is Lazy Theta* (Nash, Koenig and Tovey): a successor takes the parent's parent on
 // trust and the line of sight is checked once, when the node is expanded; if it fails, the node
 // falls back to its best expanded neighbour. About one test per expansion instead of eight.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -42,7 +43,8 @@ class ThetaStarPlanner : public GridPlanner {
   }
   double Distance(NodeId a, NodeId b) const {
     const GridGraph& g = graph();
-    return std::hypot(g.X(a) - g.X(b), g.Y(a) - g.Y(b));
+    const double dx = g.X(a) - g.X(b), dy = g.Y(a) - g.Y(b);
+    return std::sqrt(dx * dx + dy * dy);  // std::hypot guards against overflow, slowly
   }
 
   template <class Expansion>
@@ -64,21 +66,28 @@ class ThetaStarPlanner : public GridPlanner {
       const double g = space_[id].g;
       expand(id, [&](NodeId next, double cost) {
         ++counters->generated;
-        if (space_.Seen(next) && space_.Closed(next)) return;
+        const bool seen = space_.Seen(next);
+        if (seen && space_.Closed(next)) return;
+        const double old = seen ? space_[next].g : std::numeric_limits<double>::infinity();
         NodeId via = id;
         double ng = g + cost;
-        if (parent != SearchSpace::kNone && (lazy_ != 0 || Visible(parent, next))) {
-          via = parent;
-          ng = space_[parent].g + Distance(parent, next);
+        if (parent != SearchSpace::kNone) {
+          const double through = space_[parent].g + Distance(parent, next);
+          // Neither route can improve `next`: spare the line-of-sight test.
+          if (std::min(through, ng) >= old) return;
+          if (through < ng && (lazy_ != 0 || Visible(parent, next))) {
+            via = parent;
+            ng = through;
+          }
         }
-        if (!space_.Seen(next)) {
+        if (ng >= old) return;
+        if (!seen) {
           space_.Reach(next, ng, via);
-          open_.Push(ng + h(next), ng, next);
-        } else if (ng < space_[next].g) {
+        } else {
           space_[next].g = ng;
           space_[next].parent = via;
-          open_.Push(ng + h(next), ng, next);
         }
+        open_.Push(ng + h(next), ng, next);
       });
     }
   }

@@ -194,7 +194,7 @@ PlanResult VisibilityGraphPlanner::Solve(const Query& query) {
       if (space_.Seen(v) && space_.Closed(v)) continue;
       const Vec2 d = nodes_[v].p - pu;
       if (!tangent(nodes_[u], d) || !tangent(nodes_[v], d)) continue;
-      const double ng = gu + core::Norm(d);
+      const double ng = gu + std::sqrt(d.x * d.x + d.y * d.y);
       if (space_.Seen(v) && ng >= space_[v].g) continue;
       ++result.generated;
       if (!Visible(pu, nodes_[v].p)) continue;
