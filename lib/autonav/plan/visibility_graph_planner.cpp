@@ -86,6 +86,7 @@ void VisibilityGraphPlanner::Setup(const Environment& env) {
   bounds_ = env.bounds;
   blocking_.clear();
   for (const Rect& r : env.obstacles->rects) blocking_.push_back(r.Inflated(inflate_));
+  BuildBuckets();
   nodes_.assign(2, Corner{});
   for (const Rect& r : env.obstacles->rects) {
     Rect c = r.Inflated(inflate_ + margin_);
@@ -96,7 +97,6 @@ void VisibilityGraphPlanner::Setup(const Environment& env) {
       }
     }
   }
-  BuildBuckets();
 }
 
 void VisibilityGraphPlanner::BuildBuckets() {
@@ -121,10 +121,19 @@ void VisibilityGraphPlanner::BuildBuckets() {
 }
 
 int VisibilityGraphPlanner::Inside(Vec2 p) const {
-  for (size_t k = 0; k < blocking_.size(); ++k) {
-    if (blocking_[k].ContainsStrictly(p)) return static_cast<int>(k);
+  // A rectangle whose interior holds p is listed in p's bucket (points outside the bucket area
+  // are outside every rectangle). The lowest index wins, for stable messages.
+  const int i = static_cast<int>(std::floor((p.x - area_.xmin) / bucket_));
+  const int j = static_cast<int>(std::floor((p.y - area_.ymin) / bucket_));
+  int found = -1;
+  for (int jj = std::max(0, j - 1); jj <= std::min(by_ - 1, j + 1); ++jj) {
+    for (int ii = std::max(0, i - 1); ii <= std::min(bx_ - 1, i + 1); ++ii) {
+      for (int k : buckets_[static_cast<size_t>(jj) * bx_ + ii]) {
+        if (blocking_[k].ContainsStrictly(p) && (found < 0 || k < found)) found = k;
+      }
+    }
   }
-  return -1;
+  return found;
 }
 
 bool VisibilityGraphPlanner::Visible(Vec2 a, Vec2 b) {
