@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 autonav_module(io
   SOURCES files.cpp pgm.cpp map_io.cpp movingai.cpp csv.cpp obstacles_csv.cpp stats_json.cpp formula_header.cpp
-          smtlib_writer.cpp trajectory_csv.cpp
+          smtlib_writer.cpp trajectory_csv.cpp param_file.cpp
           rational.cpp rational_poly.cpp smt_response.cpp movingai_scen.cpp carmen_log.cpp
   DEPS autonav_grid yaml-cpp ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_include_directories(autonav_io PUBLIC ${GMPXX_INCLUDE_DIR})

@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/sim/sim_options.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
+#include "autonav/io/param_file.h"
 #include "autonav/sim/explore_policy.h"
 
 namespace autonav::sim {
@@ -220,44 +219,18 @@ void RegisterFollowFlags(CLI::App* app, FollowOptions* o) {
 }
 
 void ApplyParamFile(CLI::App* app, const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw core::IoError(path, "cannot open");
-  } catch (const YAML::Exception& e) {
-    throw core::InputError(path, e.mark.line + 1, e.msg);
-  }
-  if (root.IsNull()) return;
-  if (!root.IsMap())
-    throw core::InputError(path, root.Mark().line + 1, "expected flag: value lines");
-  for (const auto& entry : root) {
-    const YAML::Node& name = entry.first;
-    const YAML::Node& node = entry.second;
-    const int line = name.Mark().line + 1;
-    const std::string key = name.as<std::string>();
-    std::string value;
-    if (node.IsScalar()) {
-      value = node.as<std::string>();
-    } else if (node.IsSequence()) {
-      for (const auto& item : node) {
-        if (!item.IsScalar()) throw core::InputError(path, line, key + ": expected a value");
-        value += (value.empty() ? "" : ",") + item.as<std::string>();
-      }
-    } else {
-      throw core::InputError(path, line, key + ": expected a value or a list of values");
-    }
-    CLI::Option* opt = app->get_option_no_throw("--" + key);
-    if (opt == nullptr || key == "params" || key == "help") {
-      throw core::InputError(path, line,
-                             "unknown parameter '" + key + "' (see --help for the flags)");
+  for (const io::ParamEntry& p : io::ReadParamFile(path)) {
+    CLI::Option* opt = app->get_option_no_throw("--" + p.key);
+    if (opt == nullptr || p.key == "params" || p.key == "help") {
+      throw core::InputError(path, p.line,
+                             "unknown parameter '" + p.key + "' (see --help for the flags)");
     }
     if (opt->count() > 0) continue;  // given on the command line
     try {
-      opt->add_result(value);
+      opt->add_result(p.value);
       opt->run_callback();
     } catch (const CLI::Error& e) {
-      throw core::InputError(path, line, e.what());
+      throw core::InputError(path, p.line, e.what());
     }
   }
 }

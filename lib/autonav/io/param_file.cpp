@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/io/param_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "autonav/core/error.h"
+
+namespace autonav::io {
+
+std::vector<ParamEntry> ReadParamFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw core::IoError(path, "cannot open");
+  } catch (const YAML::Exception& e) {
+    throw core::InputError(path, e.mark.line + 1, e.msg);
+  }
+  std::vector<ParamEntry> entries;
+  if (root.IsNull()) return entries;
+  if (!root.IsMap()) {
+    throw core::InputError(path, root.Mark().line + 1, "expected flag: value lines");
+  }
+  for (const auto& entry : root) {
+    const YAML::Node& name = entry.first;
+    const YAML::Node& node = entry.second;
+    ParamEntry p{name.as<std::string>(), "", name.Mark().line + 1};
+    if (node.IsScalar()) {
+      p.value = node.as<std::string>();
+    } else if (node.IsSequence()) {
+      for (const auto& item : node) {
+        if (!item.IsScalar()) throw core::InputError(path, p.line, p.key + ": expected a value");
+        p.value += (p.value.empty() ? "" : ",") + item.as<std::string>();
+      }
+    } else {
+      throw core::InputError(path, p.line, p.key + ": expected a value or a list of values");
+    }
+    entries.push_back(std::move(p));
+  }
+  return entries;
+}
+
+}  // namespace autonav::io
