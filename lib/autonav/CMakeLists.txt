@@ -10,6 +10,8 @@ add_subdirectory(check)
 add_subdirectory(plan)
 add_subdirectory(render)
 add_subdirectory(sim)
+add_subdirectory(slam)
+add_subdirectory(eval)
 
 add_library(autonav INTERFACE)
 get_property(modules GLOBAL PROPERTY AUTONAV_MODULES)

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+// an-eval: accuracy of an estimated trajectory (ATE, RPE, convergence) or occupancy map
+// (occupied-cell precision, recall, F1) against the truth.
+#include <iostream>
+
+#include "autonav/app/tool.h"
+#include "autonav/core/format.h"
+#include "autonav/eval/eval_options.h"
+#include "autonav/eval/eval_output.h"
+#include "autonav/io/files.h"
+#include "autonav/io/map_io.h"
+#include "autonav/io/trajectory_csv.h"
+
+using autonav::core::ExitCode;
+namespace eval = autonav::eval;
+namespace io = autonav::io;
+
+namespace {
+
+struct Flags {
+  std::string estimate, truth, output, transform_out;
+  eval::TrajectoryEvalOptions traj;
+  eval::TrajectoryFlags traj_flags;
+  eval::MapEvalOptions map;
+  eval::MapFlags map_flags;
+};
+
+// The summary line on stdout and the same values as --stats JSON.
+void Report(const autonav::app::Tool& tool, const autonav::core::Stats& stats) {
+  std::cout << eval::SummaryLine(stats) << "\n";
+  tool.WriteStats(stats);
+}
+
+ExitCode Trajectory(const autonav::app::Tool& tool, Flags& f) {
+  f.traj_flags.Finish();
+  if (f.output == "-" || f.transform_out == "-") {
+    throw autonav::core::UsageError("-o and --transform-out need a file: stdout holds the summary");
+  }
+  autonav::core::Trajectory estimate = io::ReadTrajectoryFile(f.estimate);
+  autonav::core::Trajectory truth = io::ReadTrajectoryFile(f.truth);
+  eval::TrajectoryEval e = eval::EvaluateTrajectory(estimate, truth, f.traj, {f.estimate, f.truth});
+  if (!f.output.empty()) {
+    io::OutputFile out(f.output);
+    eval::WritePoseErrors(out.stream(), e);
+    out.Commit();
+  }
+  if (!f.transform_out.empty()) {
+    io::OutputFile out(f.transform_out);
+    eval::WriteTransform(out.stream(), e.transform);
+    out.Commit();
+  }
+  if (e.unmatched > 0) {
+    tool.Warn(std::to_string(e.unmatched) + " of " + std::to_string(estimate.poses.size()) +
+              " poses of " + f.estimate + " have no truth pose within --max-dt " +
+              autonav::core::FormatFixed(f.traj.max_dt) + " s and are left out");
+  }
+  Report(tool, eval::TrajectoryStats(e));
+  return ExitCode::kSuccess;
+}
+
+ExitCode Map(const autonav::app::Tool& tool, Flags& f) {
+  f.map_flags.Finish();
+  autonav::grid::Map estimate = io::ReadMap(f.estimate);
+  autonav::grid::Map truth = io::ReadMap(f.truth);
+  Report(tool, eval::MapStats(eval::EvaluateMap(estimate, truth, f.map, {f.estimate, f.truth})));
+  return ExitCode::kSuccess;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  autonav::app::Tool tool(
+      "an-eval",
+      "Measure how accurate an estimate is against the truth, as one line of key=value pairs on\n"
+      "stdout (the same values with --stats FILE as JSON; docs/eval.md defines every key):\n"
+      "traj: absolute and relative pose errors and the time to convergence of a trajectory;\n"
+      "map: occupied-cell precision, recall and F1 of an occupancy map against the world map.\n"
+      "`an-eval SUBCOMMAND --help` lists its options.",
+      "  an-eval traj slam.csv truth.csv --transform-out align.txt -o errors.csv\n"
+      "  an-eval traj poses.csv truth.csv --align none --converged 0.3,10\n"
+      "  an-eval map slam.yaml maps/environment-1.yaml --transform \"$(cat align.txt)\"\n"
+      "  an-eval map slam.yaml maps/environment-1.yaml --align slam.csv truth.csv\n");
+  CLI::App& app = tool.app();
+  app.require_subcommand(1, 1);
+  app.fallthrough();
+  Flags f;
+  CLI::App* traj = app.add_subcommand("traj", "Pose errors of a trajectory against the truth");
+  traj->add_option("estimate", f.estimate, "Estimated trajectory CSV (t,x,y,theta)")->required();
+  traj->add_option("truth", f.truth, "True trajectory CSV (t,x,y,theta)")->required();
+  traj->add_option("-o,--output", f.output,
+                   "Per-pose CSV: t,err_trans,err_rot_deg and the aligned estimate x,y,theta");
+  traj->add_option("--transform-out", f.transform_out,
+                   "Write the alignment X,Y,THETA (estimate frame to truth frame) to this file");
+  f.traj_flags.Register(traj, &f.traj);
+
+  CLI::App* map = app.add_subcommand("map", "Occupied-cell accuracy of a map against the truth");
+  map->add_option("estimate", f.estimate, "Estimated map YAML (or MovingAI .map)")->required();
+  map->add_option("truth", f.truth, "True world map YAML (or MovingAI .map)")->required();
+  f.map_flags.Register(map, &f.map);
+
+  return tool.Run(argc, argv, [&] { return traj->parsed() ? Trajectory(tool, f) : Map(tool, f); });
+}

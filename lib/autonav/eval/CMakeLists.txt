@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: MIT
+autonav_module(eval
+  SOURCES se2_alignment.cpp error_summary.cpp trajectory_eval.cpp map_eval.cpp eval_output.cpp
+          eval_options.cpp
+  DEPS autonav_io)
