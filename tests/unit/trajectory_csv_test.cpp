@@ -42,13 +42,12 @@ TEST(TrajectoryCsvTest, ErrorsNameFileAndLine) {
   } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(), "a.csv:1: missing column 'theta' in header");
   }
-  std::istringstream backwards("t,x,y,theta\n1,0,0,0\n0.5,0,0,0\n");
-  try {
-    ReadTrajectory(backwards, "b.csv");
-    FAIL();
-  } catch (const core::InputError& e) {
-    EXPECT_STREQ(e.what(), "b.csv:3: time 0.5 is earlier than the previous pose's");
-  }
+  // Real logs' timestamps step back now and then: read in file order, not an error.
+  std::istringstream backwards("t,x,y,theta\n1,0,0,0\n0.5,2,0,0\n");
+  core::Trajectory b = ReadTrajectory(backwards, "b.csv");
+  ASSERT_EQ(b.poses.size(), 2u);
+  EXPECT_EQ(b.poses[1].t, 0.5);
+  EXPECT_EQ(b.poses[1].x, 2);
 }
 
 }  // namespace

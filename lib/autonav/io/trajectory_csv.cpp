@@ -19,9 +19,6 @@ core::Trajectory ReadTrajectory(std::istream& in, const std::string& source) {
   core::Trajectory trajectory;
   while (csv.Next()) {
     core::TimedPose p{csv.Number(t), csv.Number(x), csv.Number(y), csv.Number(th)};
-    if (!trajectory.poses.empty() && p.t < trajectory.poses.back().t) {
-      csv.Fail("time " + csv.Field(t) + " is earlier than the previous pose's");
-    }
     trajectory.poses.push_back(p);
     if (with_cov) {
       trajectory.covariances.push_back(
