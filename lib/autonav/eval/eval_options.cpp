@@ -40,8 +40,7 @@ void MapFlags::Register(CLI::App* app, MapEvalOptions* o) {
   options_ = o;
   app->add_option("--tolerance", o->tolerance,
                   "Cells (Chebyshev, on the estimate's grid) a match may be off")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->capture_default_str();
   CLI::Option* transform =
       app->add_option("--transform", transform_,
                       "X,Y,THETA (m, rad) mapping estimate-frame points into the truth frame "
@@ -54,6 +53,7 @@ void MapFlags::Register(CLI::App* app, MapEvalOptions* o) {
 }
 
 void MapFlags::Finish() {
+  if (options_->tolerance < 0) throw core::UsageError("--tolerance must be >= 0");
   if (!transform_.empty()) options_->transform = ParseTransform(transform_, "--transform");
   if (align_.size() == 2) {
     if (!(max_dt_ >= 0)) throw core::UsageError("--max-dt must be >= 0");
