@@ -169,6 +169,23 @@ TEST(EvalTest, MatchesNearestInTimeWithinMaxDt) {
   EXPECT_EQ(e.unmatched, 2);
 }
 
+TEST(EvalTest, MatchesInSequenceWhenTimesStepBack) {
+  // Real logs' timestamps step back: 0.1 and 0.2 come twice; each estimate pose must find the
+  // truth pose at its own place in the sequence, not the first one with its time.
+  core::Trajectory truth, estimate;
+  const double times[] = {0, 0.1, 0.2, 0.1, 0.2, 0.3};
+  for (int k = 0; k < 6; ++k) {
+    truth.poses.push_back({times[k], 1.0 * k, 0, 0});
+    estimate.poses.push_back({times[k], 1.0 * k + 0.1, 0, 0});
+  }
+  std::vector<MatchedPair> m = MatchByTime(estimate, truth, 0.02);
+  ASSERT_EQ(m.size(), 6u);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(m[k].truth, k);
+  TrajectoryEvalOptions none;
+  none.align = Alignment::kNone;
+  EXPECT_NEAR(EvaluateTrajectory(estimate, truth, none).ate_trans.max, 0.1, 1e-12);
+}
+
 TEST(EvalTest, NoMatchIsAnInputErrorNamingBothFiles) {
   core::Trajectory truth = Wiggle(3), estimate = Wiggle(3);
   for (core::TimedPose& p : estimate.poses) p.t += 10;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
+#include <tuple>
 
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
@@ -75,25 +77,33 @@ void TrajectoryEvalOptions::Validate() const {
 
 std::vector<MatchedPair> MatchByTime(const core::Trajectory& estimate,
                                      const core::Trajectory& truth, double max_dt) {
-  std::vector<MatchedPair> pairs;
+  // Times may step back (real logs' timestamps do), so the truth is searched through an index
+  // sorted by time; equal times keep their file order.
   const auto& tp = truth.poses;
+  std::vector<int> order(tp.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return tp[a].t < tp[b].t; });
+  const double window = max_dt + kTimeSlack;
+  std::vector<MatchedPair> pairs;
+  int expected = 0;  // the truth index after the previous match
   for (size_t k = 0; k < estimate.poses.size(); ++k) {
     const double t = estimate.poses[k].t;
-    auto it = std::lower_bound(tp.begin(), tp.end(), t,
-                               [](const core::TimedPose& p, double v) { return p.t < v; });
+    auto it = std::lower_bound(order.begin(), order.end(), t - window,
+                               [&](int j, double v) { return tp[j].t < v; });
     int best = -1;
-    double best_dt = 0;
-    // The candidates are the last pose before t and the first at or after it; the earlier wins
-    // a tie because it is looked at first.
-    for (auto c : {it - (it == tp.begin() ? 0 : 1), it}) {
-      if (c == tp.end()) continue;
-      double dt = std::fabs(c->t - t);
-      if (best < 0 || dt < best_dt) {
-        best = static_cast<int>(c - tp.begin());
-        best_dt = dt;
+    std::tuple<double, int, int> best_key;
+    for (; it != order.end() && tp[*it].t <= t + window; ++it) {
+      // Nearest in time; on a tie the one nearest the sequence position, then the first.
+      std::tuple<double, int, int> key{std::fabs(tp[*it].t - t), std::abs(*it - expected), *it};
+      if (best < 0 || key < best_key) {
+        best = *it;
+        best_key = key;
       }
     }
-    if (best >= 0 && best_dt <= max_dt + kTimeSlack) pairs.push_back({static_cast<int>(k), best});
+    if (best >= 0) {
+      pairs.push_back({static_cast<int>(k), best});
+      expected = best + 1;
+    }
   }
   return pairs;
 }

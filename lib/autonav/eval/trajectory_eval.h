@@ -43,9 +43,11 @@ struct MatchedPair {
   int truth = 0;     // index into the truth's poses
 };
 
-// Matches each estimate pose to the truth pose nearest in time (the earlier one on a tie) when
-// they are at most max_dt apart (plus 1 ns, so that decimal times such as 0.1 and 0.12 with
-// max_dt 0.02 match); unmatched estimates are left out. Both trajectories are in time order.
+// Matches each estimate pose, in file order, to the truth pose nearest in time when they are at
+// most max_dt apart (plus 1 ns, so that decimal times such as 0.1 and 0.12 with max_dt 0.02
+// match); unmatched estimates are left out. Times may step back in either file. Among truth
+// poses equally near in time the one nearest in index to the successor of the previous match
+// wins (the first one for the first match), then the lower index.
 std::vector<MatchedPair> MatchByTime(const core::Trajectory& estimate,
                                      const core::Trajectory& truth, double max_dt);
 
