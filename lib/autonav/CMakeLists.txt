@@ -10,6 +10,7 @@ add_subdirectory(check)
 add_subdirectory(plan)
 add_subdirectory(render)
 add_subdirectory(sim)
+add_subdirectory(localize)
 add_subdirectory(slam)
 add_subdirectory(eval)
 

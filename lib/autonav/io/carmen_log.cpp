@@ -89,7 +89,17 @@ bool CarmenLogReader::Next(CarmenMessage* message) {
     SplitFields(text_, &fields_);
     if (fields_.empty() || fields_[0].front() == '#') continue;
     std::string name(fields_[0]);
-    if (Parse(name, message)) {
+    bool parsed;
+    try {
+      parsed = Parse(name, message);
+    } catch (const core::InputError&) {
+      // A malformed last line without its newline is a log cut off mid-write (a crashed logger, a
+      // full disk): everything before it is good, so the log ends here instead of failing.
+      if (!in_.eof()) throw;
+      truncated_line_ = line_;
+      return false;
+    }
+    if (parsed) {
       message->type = name;
       message->line = line_;
       return true;

@@ -30,7 +30,8 @@ struct CarmenMessage {
 // Streams the messages of a CARMEN log (one per line: `NAME fields... ipc_timestamp ipc_hostname
 // logger_timestamp`). Reads FLASER, ROBOTLASER1, RAWLASER1, ODOM, TRUEPOS and PARAM; '#' comments,
 // blank lines and other messages (RLASER, NEFF, SYNC, ...) are skipped and counted. A malformed
-// line of a known message is a core::InputError naming the source and line.
+// line of a known message is a core::InputError naming the source and line, except a truncated
+// last line (see truncated_line()).
 //
 // FLASER carries neither angles nor a maximum range: its n beams start at -90 degrees and are
 // pi/(n-1) apart for odd n (181 beams: -90..+90 in 1 degree steps), pi/n for even n (180 beams:
@@ -46,6 +47,9 @@ class CarmenLogReader {
   const std::string& source() const { return source_; }
   int line() const { return line_; }
   long long skipped() const { return skipped_; }  // unknown-message lines
+  // The line number of a malformed last line that lacked its newline (a log cut off mid-line),
+  // which ends the log instead of failing; 0 when there was none.
+  int truncated_line() const { return truncated_line_; }
 
  private:
   class Fields;
@@ -58,6 +62,7 @@ class CarmenLogReader {
   std::string source_;
   int line_ = 0;
   long long skipped_ = 0;
+  int truncated_line_ = 0;
   double front_laser_max_ = 81.83;
   std::string text_;
   std::vector<std::string_view> fields_;

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+// an-slam: 2D lidar SLAM (local scan-to-submap matching, global pose graph with loop closure) from
+// CARMEN logs to a map_server map and the robot's trajectory.
+#include <unistd.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "autonav/app/tool.h"
+#include "autonav/core/format.h"
+#include "autonav/io/files.h"
+#include "autonav/io/map_io.h"
+#include "autonav/io/scan_log.h"
+#include "autonav/io/trajectory_csv.h"
+#include "autonav/slam/known_poses.h"
+#include "autonav/slam/run.h"
+#include "autonav/slam/slam_params.h"
+
+using autonav::core::ExitCode;
+using autonav::core::FormatFixed;
+
+namespace {
+
+struct Flags {
+  std::vector<std::string> logs;
+  std::string output, trajectory, poses;
+  double resolution = 0.05, max_dt = 0.05;
+  std::vector<std::string> params;
+};
+
+void SetParams(const Flags& f, autonav::slam::SlamOptions* options) {
+  options->local.resolution = options->map.resolution = f.resolution;
+  for (const std::string& p : f.params) {
+    size_t eq = p.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw autonav::core::UsageError("--param: expected NAME=VALUE, got '" + p + "'");
+    autonav::slam::SetSlamParam(options, p.substr(0, eq), p.substr(eq + 1));
+  }
+}
+
+std::vector<autonav::core::LaserScan> ReadLogs(const autonav::app::Tool& tool, const Flags& f) {
+  std::vector<autonav::core::LaserScan> scans;
+  for (const std::string& path : f.logs) {
+    autonav::io::ScanLog log = autonav::io::ReadScanLog(path);
+    if (log.truncated_line > 0)
+      tool.Warn(path + ":" + std::to_string(log.truncated_line) +
+                ": the last line is cut off; ignored");
+    if (log.scans.empty()) throw autonav::core::InputError(path, 0, "no laser scans in the log");
+    autonav::slam::AppendRun(&scans, std::move(log.scans));
+  }
+  return scans;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  autonav::app::Tool tool(
+      "an-slam",
+      "Build an occupancy map from lidar scans and odometry (CARMEN logs, .gz read as is), in the\n"
+      "manner of Cartographer: each scan is matched against the active submap (correlative search\n"
+      "around the odometry prediction, then bicubic Levenberg-Marquardt refinement) and inserted\n"
+      "into two overlapping probability-grid submaps; a pose graph of scans and submaps gets loop\n"
+      "closures from branch-and-bound matching and is optimised with a Huber loss. The map is\n"
+      "drawn from every scan at its optimised pose. Several logs are consecutive parts of one "
+      "run.\n"
+      "With --poses the scans are mapped at known poses instead (no SLAM).",
+      "  an-slam intel.clf.gz -o intel.yaml --trajectory intel-poses.csv --stats slam.json\n"
+      "  an-slam intel.clf.gz --poses intel-truth.csv -o intel-reference.yaml\n"
+      "  an-render intel.yaml --trajectory intel-poses.csv -o intel.png\n");
+  auto& app = tool.app();
+  Flags f;
+  app.add_option("logs", f.logs, "CARMEN logs of one run, in order")->required();
+  app.add_option("-o,--output", f.output, "Map YAML to write (the PGM goes beside it)")->required();
+  app.add_option("--trajectory", f.trajectory, "Trajectory CSV to write: t,x,y,theta per scan");
+  app.add_option("--resolution", f.resolution, "Map and submap cell size, m")
+      ->capture_default_str()
+      ->check(CLI::Range(0.005, 10.0));
+  app.add_option("--poses", f.poses, "Trajectory CSV of known robot poses: map with them, no SLAM");
+  app.add_option("--max-dt", f.max_dt, "With --poses: largest scan-to-pose time difference, s")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--param", f.params,
+                 "Tuning parameter NAME=VALUE (repeatable):" + autonav::slam::SlamParamHelp());
+
+  return tool.Run(argc, argv, [&] {
+    autonav::slam::SlamOptions options;
+    SetParams(f, &options);
+    std::vector<autonav::core::LaserScan> scans = ReadLogs(tool, f);
+    autonav::slam::SlamResult result;
+    if (!f.poses.empty()) {
+      autonav::core::Trajectory known = autonav::io::ReadTrajectoryFile(f.poses);
+      auto posed = autonav::slam::PairWithKnownPoses(scans, known, f.max_dt, options);
+      if (posed.poses.empty())
+        throw autonav::core::InputError(f.poses, 0, "no pose within --max-dt of any scan");
+      if (posed.unmatched > 0)
+        tool.Warn(std::to_string(posed.unmatched) + " scans have no pose in " + f.poses);
+      result.map = autonav::slam::BuildMap(posed.data, posed.poses, options.map);
+      result.stats.Set("scans", static_cast<long long>(posed.poses.size()));
+      result.stats.Set("scans_unmatched", posed.unmatched);
+      for (size_t k = 0; k < posed.poses.size(); ++k)
+        result.trajectory.poses.push_back(
+            {posed.times[k], posed.poses[k].x, posed.poses[k].y, posed.poses[k].theta});
+    } else {
+      const bool show = !tool.quiet() && isatty(STDERR_FILENO);
+      result = autonav::slam::RunSlam(scans, options, [&](size_t done, size_t total) {
+        if (show) std::cerr << "\ran-slam: scan " << done << "/" << total << std::flush;
+      });
+      if (show) std::cerr << "\n";
+    }
+    autonav::io::WriteMap(f.output, result.map);
+    if (!f.trajectory.empty()) {
+      autonav::io::OutputFile out(f.trajectory);
+      autonav::io::WriteTrajectory(out.stream(), result.trajectory);
+      out.Commit();
+    }
+    tool.WriteStats(result.stats);
+    tool.Info(std::to_string(scans.size()) + " scans -> " + f.output + ": " +
+              std::to_string(result.map.width()) + " x " + std::to_string(result.map.height()) +
+              " cells at " + FormatFixed(f.resolution) + " m");
+    return ExitCode::kSuccess;
+  });
+}

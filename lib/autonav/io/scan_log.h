@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "autonav/core/laser_scan.h"
+
+namespace autonav::io {
+
+// The laser scans of a CARMEN log, in log order, each with the odometry pose the robot had: the
+// pose in FLASER/ROBOTLASER1, or for RAWLASER1 the latest ODOM before it (laser at the robot's
+// origin).
+struct ScanLog {
+  std::vector<core::LaserScan> scans;
+  long long odometry_messages = 0;
+  long long skipped_lines = 0;  // unknown messages
+  int truncated_line = 0;       // a cut-off last line that was dropped (0: none)
+};
+
+// Reads a whole log (plain, .gz or "-"); errors as CarmenLogReader's.
+ScanLog ReadScanLog(const std::string& path);
+
+}  // namespace autonav::io

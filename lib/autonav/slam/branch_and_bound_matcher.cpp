@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/slam/branch_and_bound_matcher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+namespace autonav::slam {
+namespace {
+
+uint8_t ToByte(float p) { return static_cast<uint8_t>(std::lround(p * 255)); }
+
+// Sliding-window maximum of `in` (length n) over [k, k + w), for k = -(w-1) .. n-1.
+void WindowMax(const uint8_t* in, int n, int w, int stride_in, uint8_t* out, int stride_out) {
+  std::deque<int> window;  // indices with decreasing values
+  for (int k = -(w - 1), last = 0; k < n; ++k) {
+    for (; last < std::min(n, k + w); ++last) {
+      while (!window.empty() && in[window.back() * stride_in] <= in[last * stride_in])
+        window.pop_back();
+      window.push_back(last);
+    }
+    while (!window.empty() && window.front() < k) window.pop_front();
+    out[(k + w - 1) * stride_out] = window.empty() ? 0 : in[window.front() * stride_in];
+  }
+}
+
+// The rotated scans of the search: one per angular step, with each point's base-grid cell.
+struct DiscreteScan {
+  double angle;  // offset from the initial heading
+  std::vector<int> i, j;
+};
+
+std::vector<DiscreteScan> DiscretizeScans(const ProbabilityGrid& grid,
+                                          const std::vector<core::Vec2>& points,
+                                          const core::Pose2& initial,
+                                          const BranchAndBoundOptions& options) {
+  const double step = AngularSearchStep(points, grid.resolution(), options.min_angular_step);
+  const int angles = static_cast<int>(std::ceil(options.angular_window / step));
+  std::vector<DiscreteScan> scans;
+  for (int a = -angles; a <= angles; ++a) {
+    DiscreteScan scan{a * step, {}, {}};
+    const core::Pose2 pose{initial.x, initial.y, initial.theta + scan.angle};
+    for (const core::Vec2& p : points) {
+      int i, j;
+      grid.CellOf(pose.Apply(p), &i, &j);
+      scan.i.push_back(i);
+      scan.j.push_back(j);
+    }
+    scans.push_back(std::move(scan));
+  }
+  return scans;
+}
+
+struct Candidate {
+  int scan;    // index into the discrete scans
+  int dx, dy;  // cell offset of the candidate's lower corner
+  double score;
+};
+
+template <typename At>
+double Score(const DiscreteScan& scan, int dx, int dy, At&& at) {
+  long sum = 0;
+  for (size_t k = 0; k < scan.i.size(); ++k) sum += at(scan.i[k] + dx, scan.j[k] + dy);
+  return static_cast<double>(sum) / (255.0 * static_cast<double>(scan.i.size()));
+}
+
+ScanMatch ToMatch(const ProbabilityGrid& grid, const core::Pose2& initial, const DiscreteScan& scan,
+                  const Candidate& c) {
+  return {{initial.x + c.dx * grid.resolution(), initial.y + c.dy * grid.resolution(),
+           core::NormalizeAngle(initial.theta + scan.angle)},
+          c.score};
+}
+
+struct Search {
+  const PrecomputationStack& stack;
+  const std::vector<DiscreteScan>& scans;
+  int cells;  // the linear window in cells
+  double best_score;
+  std::optional<Candidate> best;
+
+  void Branch(std::vector<Candidate> candidates, int depth) {
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+      if (a.score != b.score) return a.score > b.score;
+      if (a.scan != b.scan) return a.scan < b.scan;  // ties: a fixed order, for determinism
+      return a.dx != b.dx ? a.dx < b.dx : a.dy < b.dy;
+    });
+    for (const Candidate& c : candidates) {
+      if (c.score <= best_score) return;  // sorted: nothing later can beat the best
+      if (depth == 0) {
+        best_score = c.score;
+        best = c;
+        continue;
+      }
+      const int half = 1 << (depth - 1);
+      const PrecomputationGrid& level = stack.levels[depth - 1];
+      std::vector<Candidate> children;
+      for (int ox : {0, half}) {
+        for (int oy : {0, half}) {
+          int dx = c.dx + ox, dy = c.dy + oy;
+          if (dx > cells || dy > cells) continue;
+          double s = Score(scans[c.scan], dx, dy, [&](int i, int j) { return level.at(i, j); });
+          children.push_back({c.scan, dx, dy, s});
+        }
+      }
+      Branch(std::move(children), depth - 1);
+    }
+  }
+};
+
+}  // namespace
+
+PrecomputationGrid::PrecomputationGrid(const ProbabilityGrid& grid, int depth) {
+  const int w = 1 << depth;
+  pad_ = w - 1;
+  width_ = grid.width() + w - 1;
+  height_ = grid.height() + w - 1;
+  std::vector<uint8_t> base(static_cast<size_t>(grid.width()) * grid.height());
+  for (int j = 0; j < grid.height(); ++j)
+    for (int i = 0; i < grid.width(); ++i)
+      base[static_cast<size_t>(j) * grid.width() + i] =
+          grid.IsKnown(i, j) ? ToByte(grid.Probability(i, j)) : 0;
+  // Rows first, then columns: the max over a w × w box.
+  std::vector<uint8_t> rows(static_cast<size_t>(width_) * grid.height());
+  for (int j = 0; j < grid.height(); ++j)
+    WindowMax(&base[static_cast<size_t>(j) * grid.width()], grid.width(), w, 1,
+              &rows[static_cast<size_t>(j) * width_], 1);
+  cells_.assign(static_cast<size_t>(width_) * height_, 0);
+  for (int i = 0; i < width_; ++i)
+    WindowMax(&rows[i], grid.height(), w, width_, &cells_[i], width_);
+}
+
+PrecomputationStack::PrecomputationStack(const ProbabilityGrid& grid, int max_depth) {
+  for (int d = 0; d < max_depth; ++d) levels.emplace_back(grid, d);
+}
+
+std::optional<ScanMatch> MatchBranchAndBound(const ProbabilityGrid& grid,
+                                             const PrecomputationStack& stack,
+                                             const std::vector<core::Vec2>& points,
+                                             const core::Pose2& initial, double min_score,
+                                             const BranchAndBoundOptions& options) {
+  if (points.empty() || stack.levels.empty()) return std::nullopt;
+  const std::vector<DiscreteScan> scans = DiscretizeScans(grid, points, initial, options);
+  const int cells = static_cast<int>(std::ceil(options.linear_window / grid.resolution()));
+  const int depth = static_cast<int>(stack.levels.size()) - 1;
+  const int w = 1 << depth;
+  const PrecomputationGrid& top = stack.levels[depth];
+  std::vector<Candidate> candidates;
+  for (int s = 0; s < static_cast<int>(scans.size()); ++s)
+    for (int dx = -cells; dx <= cells; dx += w)
+      for (int dy = -cells; dy <= cells; dy += w)
+        candidates.push_back(
+            {s, dx, dy, Score(scans[s], dx, dy, [&](int i, int j) { return top.at(i, j); })});
+  Search search{stack, scans, cells, min_score - 1e-12, std::nullopt};
+  search.Branch(std::move(candidates), depth);
+  if (!search.best) return std::nullopt;
+  return ToMatch(grid, initial, scans[search.best->scan], *search.best);
+}
+
+std::optional<ScanMatch> MatchBruteForce(const ProbabilityGrid& grid,
+                                         const std::vector<core::Vec2>& points,
+                                         const core::Pose2& initial, double min_score,
+                                         const BranchAndBoundOptions& options) {
+  if (points.empty()) return std::nullopt;
+  const std::vector<DiscreteScan> scans = DiscretizeScans(grid, points, initial, options);
+  const int cells = static_cast<int>(std::ceil(options.linear_window / grid.resolution()));
+  std::optional<Candidate> best;
+  double best_score = min_score - 1e-12;
+  auto at = [&](int i, int j) {
+    return grid.IsKnown(i, j) ? ToByte(grid.Probability(i, j)) : uint8_t{0};
+  };
+  for (int s = 0; s < static_cast<int>(scans.size()); ++s) {
+    for (int dx = -cells; dx <= cells; ++dx) {
+      for (int dy = -cells; dy <= cells; ++dy) {
+        double score = Score(scans[s], dx, dy, at);
+        if (score > best_score) best_score = score, best = Candidate{s, dx, dy, score};
+      }
+    }
+  }
+  if (!best) return std::nullopt;
+  return ToMatch(grid, initial, scans[best->scan], *best);
+}
+
+}  // namespace autonav::slam

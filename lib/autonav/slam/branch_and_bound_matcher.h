@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "autonav/core/geometry.h"
+#include "autonav/core/pose2.h"
+#include "autonav/slam/correlative_matcher.h"
+#include "autonav/slam/probability_grid.h"
+
+namespace autonav::slam {
+
+// The grid at one level of the branch-and-bound pyramid: cell (i, j) holds the maximum of the
+// base grid over the 2^depth × 2^depth cells [i, i + w) × [j, j + w), so a candidate's score here
+// bounds the score of every finer candidate it stands for. Values are probabilities in 0..255.
+class PrecomputationGrid {
+ public:
+  PrecomputationGrid(const ProbabilityGrid& grid, int depth);
+
+  int width() const { return width_; }  // of the base grid plus w − 1 cells of padding
+  // The value at base-grid cell (i, j); 0 outside.
+  uint8_t at(int i, int j) const {
+    i += pad_, j += pad_;
+    if (i < 0 || j < 0 || i >= width_ || j >= height_) return 0;
+    return cells_[static_cast<size_t>(j) * width_ + i];
+  }
+
+ private:
+  int pad_;
+  int width_;
+  int height_;
+  std::vector<uint8_t> cells_;
+};
+
+// The grids of depth 0..max_depth-1 for one submap.
+struct PrecomputationStack {
+  PrecomputationStack(const ProbabilityGrid& grid, int max_depth);
+  std::vector<PrecomputationGrid> levels;
+};
+
+struct BranchAndBoundOptions {
+  double linear_window = 5;        // metres, each side of the initial estimate
+  double angular_window = 0.5236;  // radians (30°)
+  double min_angular_step = 0.004;
+  int depth = 7;  // levels of the pyramid
+};
+
+// Cartographer's fast correlative scan matcher (Olson's multi-resolution search made exact by
+// branch and bound): the best whole-cell translation and angular step of `points` (robot frame)
+// within the windows around `initial`, or nothing when no candidate scores at least min_score.
+// The result equals an exhaustive search over the same candidates.
+std::optional<ScanMatch> MatchBranchAndBound(const ProbabilityGrid& grid,
+                                             const PrecomputationStack& stack,
+                                             const std::vector<core::Vec2>& points,
+                                             const core::Pose2& initial, double min_score,
+                                             const BranchAndBoundOptions& options);
+
+// The exhaustive search over the same candidates and scores, for tests.
+std::optional<ScanMatch> MatchBruteForce(const ProbabilityGrid& grid,
+                                         const std::vector<core::Vec2>& points,
+                                         const core::Pose2& initial, double min_score,
+                                         const BranchAndBoundOptions& options);
+
+}  // namespace autonav::slam

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/slam/local_slam.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace autonav::slam {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+LocalSlam::LocalSlam(const LocalSlamOptions& options)
+    : options_(options),
+      inserter_(options.hit_probability, options.miss_probability),
+      submaps_(options.scans_per_submap, options.resolution, inserter_) {}
+
+core::Pose2 LocalSlam::Match(const core::Pose2& prediction, const core::Pose2& motion,
+                             const std::vector<core::Vec2>& points, LocalResult* result) {
+  CorrelativeOptions csm = options_.correlative;
+  csm.linear_window =
+      std::min(options_.max_linear_window,
+               csm.linear_window + options_.window_growth_linear * std::hypot(motion.x, motion.y));
+  csm.angular_window =
+      std::min(options_.max_angular_window,
+               csm.angular_window + options_.window_growth_angular * std::abs(motion.theta));
+  const ProbabilityGrid& grid = submaps_.matching()->grid;
+  ScanMatch coarse = MatchCorrelative(grid, points, prediction, csm);
+  // As Cartographer: start from the correlative match, pull towards the odometry prediction.
+  Refinement fine = RefineScanPose(grid, points, coarse.pose, prediction, options_.refine);
+  result->score = coarse.score;
+  result->matched = true;
+  return fine.pose;
+}
+
+bool LocalSlam::PassesMotionFilter(double t, const core::Pose2& pose) const {
+  if (!inserted_any_) return true;
+  const MotionFilterOptions& f = options_.motion_filter;
+  core::Pose2 d = core::Between(last_inserted_pose_, pose);
+  return t - last_inserted_t_ > f.max_time || std::hypot(d.x, d.y) > f.max_distance ||
+         std::abs(d.theta) > f.max_angle;
+}
+
+LocalResult LocalSlam::Add(const core::LaserScan& scan, const RangeData& data,
+                           const std::vector<core::Vec2>& match_points) {
+  LocalResult result;
+  const core::Pose2 odometry = scan.robot_pose;
+  // The first scan anchors the local frame at its odometry pose, so a log whose odometry starts at
+  // the true pose gives a map in the world frame.
+  core::Pose2 motion = started_ ? core::Between(last_odometry_, odometry) : core::Pose2{};
+  core::Pose2 prediction = started_ ? core::Compose(last_pose_, motion) : odometry;
+  auto start = std::chrono::steady_clock::now();
+  result.pose = prediction;
+  if (submaps_.matching() != nullptr &&
+      static_cast<int>(match_points.size()) >= options_.min_match_points) {
+    result.pose = Match(prediction, motion, match_points, &result);
+  }
+  match_seconds_ += SecondsSince(start);
+  started_ = true;
+  last_odometry_ = odometry;
+  last_pose_ = result.pose;
+  if (!PassesMotionFilter(scan.t, result.pose)) return result;
+  start = std::chrono::steady_clock::now();
+  result.inserted = true;
+  result.submaps = submaps_.Insert(Transform(data, result.pose));
+  inserted_any_ = true;
+  last_inserted_t_ = scan.t;
+  last_inserted_pose_ = result.pose;
+  insert_seconds_ += SecondsSince(start);
+  return result;
+}
+
+}  // namespace autonav::slam

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <vector>
+
+#include "autonav/core/laser_scan.h"
+#include "autonav/core/pose2.h"
+#include "autonav/slam/correlative_matcher.h"
+#include "autonav/slam/range_data.h"
+#include "autonav/slam/range_inserter.h"
+#include "autonav/slam/scan_refiner.h"
+#include "autonav/slam/submaps.h"
+
+namespace autonav::slam {
+
+// Cartographer's motion filter: a scan is inserted only when the robot moved or turned enough, or
+// enough time passed, since the last inserted one — a standing robot does not spam the map.
+struct MotionFilterOptions {
+  double max_time = 5;        // seconds
+  double max_distance = 0.2;  // metres
+  double max_angle = 0.0175;  // radians (1°)
+};
+
+struct LocalSlamOptions {
+  double resolution = 0.05;
+  // Fewer scans per submap than Cartographer's 90 and stronger odds: logs are often sparse (the
+  // Radish logs have a scan per 0.7 m), and a submap must stay locally consistent and still have
+  // walls that stand out after a few scans.
+  int scans_per_submap = 15;
+  double hit_probability = 0.75;
+  double miss_probability = 0.4;
+  CorrelativeOptions correlative;
+  // The search window grows with the odometry motion since the last scan (long gaps, fast turns).
+  double window_growth_linear = 0.2;   // metres of window per metre moved
+  double window_growth_angular = 0.2;  // radians of window per radian turned
+  double max_linear_window = 1.5;
+  double max_angular_window = 0.8;
+  RefineOptions refine{1, 1, 1, 30};
+  MotionFilterOptions motion_filter;
+  int min_match_points = 10;  // fewer echoes than this: trust odometry
+};
+
+// The local pose of one scan and where it went.
+struct LocalResult {
+  core::Pose2 pose;          // in the local SLAM frame
+  double score = 0;          // the correlative match's score (0 when not matched)
+  bool matched = false;      // false: odometry only (first scan, too few echoes)
+  bool inserted = false;     // passed the motion filter
+  std::vector<int> submaps;  // submaps it was inserted into
+};
+
+// Local SLAM: scan-to-submap matching (correlative search around the odometry prediction, then
+// Levenberg–Marquardt refinement) and insertion into the active submaps.
+class LocalSlam {
+ public:
+  explicit LocalSlam(const LocalSlamOptions& options);
+
+  // `scan` supplies the odometry pose and time; `data` is its range data in the robot frame and
+  // `match_points` the filtered echoes used for matching.
+  LocalResult Add(const core::LaserScan& scan, const RangeData& data,
+                  const std::vector<core::Vec2>& match_points);
+  void Finish() { submaps_.FinishAll(); }
+
+  const ActiveSubmaps& submaps() const { return submaps_; }
+  double match_seconds() const { return match_seconds_; }
+  double insert_seconds() const { return insert_seconds_; }
+
+ private:
+  core::Pose2 Match(const core::Pose2& prediction, const core::Pose2& motion,
+                    const std::vector<core::Vec2>& points, LocalResult* result);
+  bool PassesMotionFilter(double t, const core::Pose2& pose) const;
+
+  LocalSlamOptions options_;
+  RangeInserter inserter_;
+  ActiveSubmaps submaps_;
+  bool started_ = false;
+  core::Pose2 last_odometry_;
+  core::Pose2 last_pose_;
+  bool inserted_any_ = false;
+  double last_inserted_t_ = 0;
+  core::Pose2 last_inserted_pose_;
+  double match_seconds_ = 0;
+  double insert_seconds_ = 0;
+};
+
+}  // namespace autonav::slam

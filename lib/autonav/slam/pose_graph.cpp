@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/slam/pose_graph.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace autonav::slam {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+PoseGraph::PoseGraph(const PoseGraphOptions& options, const ActiveSubmaps& submaps)
+    : options_(options), submaps_(submaps) {}
+
+bool PoseGraph::Sampled() {
+  // Deterministic sampling: every 1/ratio-th pair, without a random generator.
+  sample_accumulator_ += options_.sampling_ratio;
+  if (sample_accumulator_ < 1) return false;
+  sample_accumulator_ -= 1;
+  return true;
+}
+
+void PoseGraph::AddNode(double t, const core::Pose2& local, std::vector<core::Vec2> points,
+                        const std::vector<int>& submaps) {
+  const int id = static_cast<int>(nodes_.size());
+  nodes_.push_back({t, local, LocalToGlobal(local), std::move(points), submaps});
+  for (int s : submaps) {
+    if (!submap_global_.count(s)) submap_global_[s] = LocalToGlobal(submaps_.all()[s]->local_pose);
+    constraints_.push_back({Constraint::Kind::kIntra, s, id,
+                            core::Between(submaps_.all()[s]->local_pose, local), 1, false});
+  }
+  for (const auto& [s, stack] : stacks_) {
+    if (stack && Sampled()) SearchLoop(id, s);
+  }
+  if (++nodes_since_optimization_ >= options_.optimize_every)
+    Optimize(options_.optimizer.max_iterations, false);
+}
+
+void PoseGraph::SubmapsFinished(const std::vector<int>& ids) {
+  for (int s : ids) {
+    auto start = std::chrono::steady_clock::now();
+    stacks_[s] =
+        std::make_unique<PrecomputationStack>(submaps_.all()[s]->grid, options_.search.depth);
+    counts_.precompute_seconds += SecondsSince(start);
+    for (int n = 0; n < static_cast<int>(nodes_.size()); ++n)
+      if (Sampled()) SearchLoop(n, s);
+  }
+}
+
+void PoseGraph::SearchLoop(int node, int submap) {
+  const PoseGraphNode& n = nodes_[node];
+  if (std::find(n.submaps.begin(), n.submaps.end(), submap) != n.submaps.end()) return;
+  const core::Pose2& s_global = submap_global_.at(submap);
+  if (std::hypot(n.global.x - s_global.x, n.global.y - s_global.y) >
+      options_.max_constraint_distance)
+    return;
+  auto start = std::chrono::steady_clock::now();
+  const Submap& s = *submaps_.all()[submap];
+  // The node's pose in the submap's grid (local SLAM frame of the submap).
+  core::Pose2 initial = core::Compose(s.local_pose, core::Between(s_global, n.global));
+  ++counts_.searches;
+  std::optional<ScanMatch> match = MatchBranchAndBound(
+      s.grid, *stacks_.at(submap), n.points, initial, options_.min_score, options_.search);
+  if (match) {
+    Refinement fine = RefineScanPose(s.grid, n.points, match->pose, match->pose, options_.refine);
+    constraints_.push_back({Constraint::Kind::kLoop, submap, node,
+                            core::Between(s.local_pose, fine.pose), match->score, false});
+    ++counts_.accepted;
+  } else {
+    ++counts_.rejected;
+  }
+  counts_.search_seconds += SecondsSince(start);
+}
+
+std::vector<PoseEdge> PoseGraph::Edges(int submap_count) const {
+  std::vector<PoseEdge> edges;
+  const PoseGraphOptions& o = options_;
+  for (const Constraint& c : constraints_) {
+    if (c.removed || !submap_global_.count(c.submap)) continue;
+    bool loop = c.kind == Constraint::Kind::kLoop;
+    edges.push_back({c.submap, submap_count + c.node, c.relative,
+                     loop ? o.loop_sigma_translation : o.intra_sigma_translation,
+                     loop ? o.loop_sigma_rotation : o.intra_sigma_rotation, loop});
+  }
+  for (int n = 1; n < static_cast<int>(nodes_.size()); ++n) {
+    edges.push_back({submap_count + n - 1, submap_count + n,
+                     core::Between(nodes_[n - 1].local, nodes_[n].local),
+                     o.odometry_sigma_translation, o.odometry_sigma_rotation, false});
+  }
+  return edges;
+}
+
+void PoseGraph::RemoveOutliers(const std::vector<core::Pose2>& poses, int submap_count) {
+  for (Constraint& c : constraints_) {
+    if (c.kind != Constraint::Kind::kLoop || c.removed) continue;
+    PoseEdge e{c.submap,
+               submap_count + c.node,
+               c.relative,
+               options_.loop_sigma_translation,
+               options_.loop_sigma_rotation,
+               true};
+    double r[3];
+    EdgeError(e, poses, r);
+    if (std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) > options_.outlier_threshold) {
+      c.removed = true;
+      ++counts_.removed;
+    }
+  }
+}
+
+void PoseGraph::Optimize(int max_iterations, bool remove_outliers) {
+  nodes_since_optimization_ = 0;
+  if (nodes_.empty()) return;
+  auto start = std::chrono::steady_clock::now();
+  // Variables: submaps 0..S-1 (ids are dense and grow in order), then nodes.
+  const int submap_count = static_cast<int>(submap_global_.size());
+  std::vector<core::Pose2> poses;
+  for (int s = 0; s < submap_count; ++s) poses.push_back(submap_global_.at(s));
+  for (const PoseGraphNode& n : nodes_) poses.push_back(n.global);
+  OptimizerOptions opt = options_.optimizer;
+  opt.max_iterations = max_iterations;
+  // The first node stays where local SLAM put it: the map frame is its odometry frame.
+  OptimizePoseGraph(&poses, Edges(submap_count), submap_count, opt);
+  const long long before = counts_.removed;
+  if (remove_outliers) RemoveOutliers(poses, submap_count);
+  if (counts_.removed != before) OptimizePoseGraph(&poses, Edges(submap_count), submap_count, opt);
+  for (int s = 0; s < submap_count; ++s) submap_global_[s] = poses[s];
+  for (size_t n = 0; n < nodes_.size(); ++n) nodes_[n].global = poses[submap_count + n];
+  // Later nodes and submaps follow the newest node's correction.
+  local_to_global_ = core::Compose(nodes_.back().global, core::Inverse(nodes_.back().local));
+  ++counts_.optimizations;
+  counts_.optimize_seconds += SecondsSince(start);
+}
+
+}  // namespace autonav::slam

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/slam/range_data.h"
+
+#include <cmath>
+#include <cstdint>
+#include <unordered_set>
+
+namespace autonav::slam {
+
+RangeData ScanToRangeData(const core::LaserScan& scan, const RangeOptions& options) {
+  core::Pose2 laser =
+      scan.has_pose ? core::Between(scan.robot_pose, scan.laser_pose) : core::Pose2{};
+  RangeData data;
+  data.origin = laser.position();
+  const double max_range = std::min(options.max_range, scan.max_range - 1e-6);
+  for (size_t k = 0; k < scan.ranges.size(); ++k) {
+    double r = scan.ranges[k];
+    if (!std::isfinite(r) || r < options.min_range) continue;
+    double a = scan.BeamAngle(k);
+    bool echo = r < max_range;
+    double length = echo ? r : options.missing_ray_length;
+    core::Vec2 p = laser.Apply({length * std::cos(a), length * std::sin(a)});
+    (echo ? data.returns : data.misses).push_back(p);
+  }
+  return data;
+}
+
+std::vector<core::Vec2> Transform(const std::vector<core::Vec2>& points, const core::Pose2& pose) {
+  std::vector<core::Vec2> out;
+  out.reserve(points.size());
+  for (const core::Vec2& p : points) out.push_back(pose.Apply(p));
+  return out;
+}
+
+RangeData Transform(const RangeData& data, const core::Pose2& pose) {
+  return {pose.Apply(data.origin), Transform(data.returns, pose), Transform(data.misses, pose)};
+}
+
+std::vector<core::Vec2> VoxelFilter(const std::vector<core::Vec2>& points, double size) {
+  std::unordered_set<uint64_t> seen;
+  std::vector<core::Vec2> kept;
+  for (const core::Vec2& p : points) {
+    auto ix = static_cast<int32_t>(std::floor(p.x / size));
+    auto iy = static_cast<int32_t>(std::floor(p.y / size));
+    uint64_t key =
+        (static_cast<uint64_t>(static_cast<uint32_t>(ix)) << 32) | static_cast<uint32_t>(iy);
+    if (seen.insert(key).second) kept.push_back(p);
+  }
+  return kept;
+}
+
+std::vector<core::Vec2> AdaptiveVoxelFilter(const std::vector<core::Vec2>& points,
+                                            const AdaptiveVoxelOptions& options) {
+  std::vector<core::Vec2> near;
+  for (const core::Vec2& p : points)
+    if (std::hypot(p.x, p.y) <= options.max_range) near.push_back(p);
+  if (static_cast<int>(near.size()) <= options.min_points) return near;
+  std::vector<core::Vec2> result = VoxelFilter(near, options.max_length);
+  if (static_cast<int>(result.size()) >= options.min_points) return result;
+  // Bisect between a size that keeps enough points (low) and one that keeps too few (high).
+  double low = options.max_length / 64, high = options.max_length;
+  result = VoxelFilter(near, low);
+  if (static_cast<int>(result.size()) < options.min_points) return near;
+  for (int step = 0; step < 8 && high / low > 1.1; ++step) {
+    double mid = std::sqrt(low * high);
+    std::vector<core::Vec2> candidate = VoxelFilter(near, mid);
+    if (static_cast<int>(candidate.size()) >= options.min_points) {
+      low = mid;
+      result = std::move(candidate);
+    } else {
+      high = mid;
+    }
+  }
+  return result;
+}
+
+}  // namespace autonav::slam

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/slam/range_inserter.h"
+
+namespace autonav::slam {
+
+RangeInserter::RangeInserter(double hit_probability, double miss_probability)
+    : hit_probability_(hit_probability),
+      miss_probability_(miss_probability),
+      hit_table_(ComputeUpdateTable(Odds(static_cast<float>(hit_probability)))),
+      miss_table_(ComputeUpdateTable(Odds(static_cast<float>(miss_probability)))) {}
+
+void RangeInserter::Insert(const RangeData& data, ProbabilityGrid* grid) const {
+  grid->GrowToInclude(data.origin);
+  for (const core::Vec2& p : data.returns) grid->GrowToInclude(p);
+  for (const core::Vec2& p : data.misses) grid->GrowToInclude(p);
+  for (const core::Vec2& p : data.returns) {
+    int i, j;
+    grid->CellOf(p, &i, &j);
+    grid->ApplyTable(i, j, hit_table_);
+  }
+  auto miss = [&](int i, int j) {
+    if (grid->InBounds(i, j)) grid->ApplyTable(i, j, miss_table_);
+  };
+  for (const core::Vec2& p : data.returns) TraceCells(*grid, data.origin, p, miss);
+  for (const core::Vec2& p : data.misses) {
+    TraceCells(*grid, data.origin, p, miss);
+    int i, j;
+    grid->CellOf(p, &i, &j);
+    miss(i, j);
+  }
+  grid->FinishUpdate();
+}
+
+}  // namespace autonav::slam

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/slam/run.h"
+
+#include <chrono>
+
+namespace autonav::slam {
+
+void AppendRun(std::vector<core::LaserScan>* scans, std::vector<core::LaserScan> more) {
+  if (!scans->empty() && !more.empty()) {
+    // Odometry of `more` re-expressed so its first pose is the last pose of the scans so far.
+    const core::Pose2 shift =
+        core::Compose(scans->back().robot_pose, core::Inverse(more.front().robot_pose));
+    for (core::LaserScan& s : more) {
+      s.robot_pose = core::Compose(shift, s.robot_pose);
+      s.laser_pose = core::Compose(shift, s.laser_pose);
+    }
+  }
+  for (core::LaserScan& s : more) scans->push_back(std::move(s));
+}
+
+SlamResult RunSlam(const std::vector<core::LaserScan>& scans, const SlamOptions& options,
+                   const std::function<void(size_t, size_t)>& progress) {
+  auto start = std::chrono::steady_clock::now();
+  Slam slam(options);
+  for (size_t k = 0; k < scans.size(); ++k) {
+    slam.AddScan(scans[k]);
+    if (progress && (k % 10 == 0 || k + 1 == scans.size())) progress(k + 1, scans.size());
+  }
+  slam.Finish();
+  auto mapped = std::chrono::steady_clock::now();
+  SlamResult result{slam.BuildMap(), slam.Trajectory(), {}};
+  slam.FillStats(&result.stats);
+  auto end = std::chrono::steady_clock::now();
+  result.stats.Set("seconds_map", std::chrono::duration<double>(end - mapped).count());
+  result.stats.Set("seconds_total", std::chrono::duration<double>(end - start).count());
+  return result;
+}
+
+}  // namespace autonav::slam

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/slam/slam.h"
+
+#include <chrono>
+
+namespace autonav::slam {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+Slam::Slam(const SlamOptions& options)
+    : options_(options), local_(std::make_unique<LocalSlam>(options.local)) {
+  graph_ = std::make_unique<PoseGraph>(options.global, local_->submaps());
+}
+
+void Slam::AddScan(const core::LaserScan& scan) {
+  auto start = std::chrono::steady_clock::now();
+  RangeData data = ScanToRangeData(scan, options_.range);
+  data.returns = VoxelFilter(data.returns, options_.voxel_size);
+  std::vector<core::Vec2> match_points =
+      AdaptiveVoxelFilter(data.returns, options_.matching_filter);
+  filter_seconds_ += SecondsSince(start);
+
+  LocalResult local = local_->Add(scan, data, match_points);
+  matched_ += local.matched ? 1 : 0;
+  int node = scans_.empty() ? -1 : scans_.back().node;
+  if (local.inserted) {
+    graph_->AddNode(scan.t, local.pose, AdaptiveVoxelFilter(data.returns, options_.loop_filter),
+                    local.submaps);
+    graph_->SubmapsFinished(local_->submaps().just_finished());
+    node_data_.push_back(std::move(data));
+    node = static_cast<int>(node_data_.size()) - 1;
+  }
+  scans_.push_back({scan.t, local.pose, node});
+}
+
+void Slam::Finish() {
+  local_->Finish();
+  graph_->SubmapsFinished(local_->submaps().just_finished());
+  graph_->Optimize(options_.final_iterations, true);
+}
+
+core::Trajectory Slam::Trajectory() const {
+  core::Trajectory trajectory;
+  const auto& nodes = graph_->nodes();
+  for (const ScanRecord& s : scans_) {
+    core::Pose2 pose = s.local;
+    if (s.node >= 0) {
+      const PoseGraphNode& n = nodes[s.node];
+      pose = core::Compose(n.global, core::Between(n.local, s.local));
+    }
+    trajectory.poses.push_back({s.t, pose.x, pose.y, pose.theta});
+  }
+  return trajectory;
+}
+
+grid::Map Slam::BuildMap() const {
+  std::vector<core::Pose2> poses;
+  for (const PoseGraphNode& n : graph_->nodes()) poses.push_back(n.global);
+  return slam::BuildMap(node_data_, poses, options_.map);
+}
+
+void Slam::FillStats(core::Stats* stats) const {
+  const PoseGraphCounts& c = graph_->counts();
+  stats->Set("scans", static_cast<long long>(scans_.size()));
+  stats->Set("scans_matched", matched_);
+  stats->Set("nodes", static_cast<long long>(graph_->nodes().size()));
+  stats->Set("submaps", static_cast<long long>(local_->submaps().all().size()));
+  stats->Set("loop_searches", c.searches);
+  stats->Set("loop_closures_accepted", c.accepted);
+  stats->Set("loop_closures_rejected", c.rejected);
+  stats->Set("loop_closures_removed", c.removed);
+  stats->Set("optimizations", c.optimizations);
+  stats->Set("seconds_filter", filter_seconds_);
+  stats->Set("seconds_local_match", local_->match_seconds());
+  stats->Set("seconds_insert", local_->insert_seconds());
+  stats->Set("seconds_precompute", c.precompute_seconds);
+  stats->Set("seconds_loop_search", c.search_seconds);
+  stats->Set("seconds_optimize", c.optimize_seconds);
+}
+
+}  // namespace autonav::slam

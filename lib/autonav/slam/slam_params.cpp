@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/slam/slam_params.h"
+
+#include <functional>
+#include <vector>
+
+#include "autonav/core/error.h"
+#include "autonav/core/format.h"
+
+namespace autonav::slam {
+namespace {
+
+struct Param {
+  const char* name;
+  const char* help;
+  std::function<double*(SlamOptions*)> field;
+  double min, max;
+};
+
+const std::vector<Param>& Params() {
+  static const std::vector<Param> params = {
+      {"max_range", "echoes farther than this are misses (m)",
+       [](SlamOptions* o) { return &o->range.max_range; }, 0.1, 1e4},
+      {"min_range", "closer readings are dropped (m)",
+       [](SlamOptions* o) { return &o->range.min_range; }, 0, 1e4},
+      {"missing_ray_length", "free space cleared by a beam without an echo (m)",
+       [](SlamOptions* o) { return &o->range.missing_ray_length; }, 0, 1e4},
+      {"voxel_size", "voxel filter of the inserted points (m)",
+       [](SlamOptions* o) { return &o->voxel_size; }, 1e-4, 10},
+      {"hit", "submap hit probability", [](SlamOptions* o) { return &o->local.hit_probability; },
+       0.5001, 0.9},
+      {"miss", "submap miss probability", [](SlamOptions* o) { return &o->local.miss_probability; },
+       0.1, 0.4999},
+      {"linear_window", "local search window (m)",
+       [](SlamOptions* o) { return &o->local.correlative.linear_window; }, 0, 10},
+      {"angular_window", "local search window (rad)",
+       [](SlamOptions* o) { return &o->local.correlative.angular_window; }, 0, 3.14},
+      {"csm_translation_cost",
+       "local correlative search: penalty per square metre off the prediction",
+       [](SlamOptions* o) { return &o->local.correlative.translation_cost; }, 0, 1e6},
+      {"csm_rotation_cost",
+       "local correlative search: penalty per square radian off the prediction",
+       [](SlamOptions* o) { return &o->local.correlative.rotation_cost; }, 0, 1e6},
+      {"translation_weight", "local refinement: pull towards the odometry prediction",
+       [](SlamOptions* o) { return &o->local.refine.translation_weight; }, 0, 1e6},
+      {"rotation_weight", "local refinement: pull towards the predicted heading",
+       [](SlamOptions* o) { return &o->local.refine.rotation_weight; }, 0, 1e6},
+      {"motion_max_distance", "motion filter distance (m)",
+       [](SlamOptions* o) { return &o->local.motion_filter.max_distance; }, 0, 100},
+      {"motion_max_angle", "motion filter angle (rad)",
+       [](SlamOptions* o) { return &o->local.motion_filter.max_angle; }, 0, 3.14},
+      {"motion_max_time", "motion filter time (s)",
+       [](SlamOptions* o) { return &o->local.motion_filter.max_time; }, 0, 1e6},
+      {"loop_linear_window", "loop-closure search window (m)",
+       [](SlamOptions* o) { return &o->global.search.linear_window; }, 0, 100},
+      {"loop_angular_window", "loop-closure search window (rad)",
+       [](SlamOptions* o) { return &o->global.search.angular_window; }, 0, 3.1416},
+      {"loop_min_score", "score a loop closure needs",
+       [](SlamOptions* o) { return &o->global.min_score; }, 0, 1},
+      {"loop_max_distance", "node-to-submap distance searched (m)",
+       [](SlamOptions* o) { return &o->global.max_constraint_distance; }, 0, 1e4},
+      {"loop_sampling", "share of node/submap pairs searched",
+       [](SlamOptions* o) { return &o->global.sampling_ratio; }, 0, 1},
+      {"loop_sigma_t", "loop-closure translation sigma (m)",
+       [](SlamOptions* o) { return &o->global.loop_sigma_translation; }, 1e-6, 100},
+      {"loop_sigma_r", "loop-closure rotation sigma (rad)",
+       [](SlamOptions* o) { return &o->global.loop_sigma_rotation; }, 1e-6, 10},
+      {"huber", "Huber scale of loop closures (sigmas)",
+       [](SlamOptions* o) { return &o->global.optimizer.huber_scale; }, 1e-6, 1e6},
+      {"outlier", "whitened error that removes a loop closure",
+       [](SlamOptions* o) { return &o->global.outlier_threshold; }, 0, 1e9},
+      {"map_hit", "final map hit probability",
+       [](SlamOptions* o) { return &o->map.hit_probability; }, 0.5001, 0.9},
+      {"map_miss", "final map miss probability",
+       [](SlamOptions* o) { return &o->map.miss_probability; }, 0.1, 0.4999},
+  };
+  return params;
+}
+
+struct IntParam {
+  const char* name;
+  const char* help;
+  std::function<int*(SlamOptions*)> field;
+  int min, max;
+};
+
+const std::vector<IntParam>& IntParams() {
+  static const std::vector<IntParam> params = {
+      {"scans_per_submap", "scans before a new submap begins (each holds twice this)",
+       [](SlamOptions* o) { return &o->local.scans_per_submap; }, 1, 100000},
+      {"loop_depth", "branch-and-bound pyramid levels",
+       [](SlamOptions* o) { return &o->global.search.depth; }, 1, 12},
+      {"optimize_every", "nodes between optimisations",
+       [](SlamOptions* o) { return &o->global.optimize_every; }, 1, 1000000},
+      {"final_iterations", "iterations of the final optimisation",
+       [](SlamOptions* o) { return &o->final_iterations; }, 0, 100000},
+  };
+  return params;
+}
+
+}  // namespace
+
+void SetSlamParam(SlamOptions* options, const std::string& name, const std::string& value) {
+  for (const Param& p : Params()) {
+    if (name != p.name) continue;
+    double v;
+    if (!core::ParseDouble(value, &v) || v < p.min || v > p.max)
+      throw core::UsageError("--param " + name + ": expected a number in [" +
+                             core::FormatFixed(p.min) + ", " + core::FormatFixed(p.max) +
+                             "], got '" + value + "'");
+    *p.field(options) = v;
+    return;
+  }
+  for (const IntParam& p : IntParams()) {
+    if (name != p.name) continue;
+    double v;
+    if (!core::ParseDouble(value, &v) || v != static_cast<int>(v) || v < p.min || v > p.max)
+      throw core::UsageError("--param " + name + ": expected an integer in [" +
+                             std::to_string(p.min) + ", " + std::to_string(p.max) + "], got '" +
+                             value + "'");
+    *p.field(options) = static_cast<int>(v);
+    return;
+  }
+  throw core::UsageError("--param: unknown parameter '" + name + "' (see --help)");
+}
+
+std::string SlamParamHelp() {
+  SlamOptions defaults;
+  std::string text;
+  for (const Param& p : Params())
+    text +=
+        std::string("\n  ") + p.name + "=" + core::FormatFixed(*p.field(&defaults)) + ": " + p.help;
+  for (const IntParam& p : IntParams())
+    text +=
+        std::string("\n  ") + p.name + "=" + std::to_string(*p.field(&defaults)) + ": " + p.help;
+  return text;
+}
+
+}  // namespace autonav::slam
