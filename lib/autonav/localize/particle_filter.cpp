@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/localize/particle_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "autonav/core/error.h"
+
+namespace autonav::localize {
+namespace {
+
+// log(exp(a) + exp(b)) without overflow.
+double LogAdd(double a, double b) {
+  const double m = std::max(a, b);
+  return m + std::log(std::exp(a - m) + std::exp(b - m));
+}
+
+}  // namespace
+
+FreeSpace::FreeSpace(const grid::Map& map, double clearance) : map_(map) {
+  const int w = map.width(), h = map.height();
+  const int k = static_cast<int>(std::lround(clearance / map.resolution()));
+  // Prefix sums of the cells that are not free; a square is all free when its sum is 0.
+  std::vector<int32_t> sum(static_cast<size_t>(w + 1) * (h + 1), 0);
+  auto at = [&](int i, int j) -> int32_t& { return sum[static_cast<size_t>(j) * (w + 1) + i]; };
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      at(i + 1, j + 1) =
+          at(i, j + 1) + at(i + 1, j) - at(i, j) + (map.at(i, j) != grid::Cell::kFree);
+    }
+  }
+  std::vector<uint32_t> all;
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      if (map.at(i, j) != grid::Cell::kFree) continue;
+      const uint32_t cell = static_cast<uint32_t>(static_cast<size_t>(j) * w + i);
+      all.push_back(cell);
+      const int i0 = i - k, j0 = j - k, i1 = i + k + 1, j1 = j + k + 1;
+      if (i0 < 0 || j0 < 0 || i1 > w || j1 > h) continue;
+      if (at(i1, j1) - at(i0, j1) - at(i1, j0) + at(i0, j0) == 0) cells_.push_back(cell);
+    }
+  }
+  if (cells_.empty()) cells_.swap(all);
+}
+
+core::Pose2 FreeSpace::Sample(sim::Random& rng) const {
+  const size_t k = std::min(cells_.size() - 1, static_cast<size_t>(rng.Uniform() * cells_.size()));
+  const int i = static_cast<int>(cells_[k] % map_.width());
+  const int j = static_cast<int>(cells_[k] / map_.width());
+  const core::Rect r = map_.CellRect(i, j);
+  const double x = rng.Uniform(r.xmin, r.xmax), y = rng.Uniform(r.ymin, r.ymax);
+  return {x, y, rng.Uniform(-std::numbers::pi, std::numbers::pi)};
+}
+
+ParticleFilter::ParticleFilter(const FilterOptions& filter, const MotionOptions& motion,
+                               const grid::Map& map, uint64_t seed)
+    : options_(filter),
+      motion_(motion),
+      free_(map, filter.free_clearance),
+      bins_(filter.bin_xy, filter.bin_theta),
+      cluster_bins_(0.5, 10 * std::numbers::pi / 180),
+      rng_(seed) {}
+
+void ParticleFilter::InitGaussian(const core::Pose2& mean, double sx, double sy, double stheta) {
+  // KLD-sampling as at a resampling: draw until the sample holds the bound for its bins.
+  const auto lo = static_cast<size_t>(options_.min_particles);
+  const auto hi = static_cast<size_t>(options_.max_particles);
+  size_t n = lo;
+  particles_.clear();
+  while (true) {
+    while (particles_.size() < n) {
+      const double x = mean.x + rng_.Normal(sx), y = mean.y + rng_.Normal(sy);
+      particles_.push_back({{x, y, core::NormalizeAngle(mean.theta + rng_.Normal(stheta))}, 0});
+    }
+    const long long bound = KldBound(bins_.CountBins(particles_), options_.kld_err, options_.kld_z);
+    const size_t need = std::clamp(static_cast<size_t>(std::max(bound, 0LL)), lo, hi);
+    if (need <= n) break;
+    n = need;
+  }
+  for (Particle& p : particles_) p.weight = 1.0 / n;
+  injected_.assign(n, 0);
+  averages_set_ = false;
+  resample_pending_ = false;
+}
+
+void ParticleFilter::InitGlobal() {
+  if (free_.empty()) throw core::UsageError("--global: the map has no free cell");
+  const size_t n = static_cast<size_t>(options_.max_particles);
+  particles_.assign(n, {});
+  for (Particle& p : particles_) p = {free_.Sample(rng_), 1.0 / n};
+  injected_.assign(n, 1);  // no particle carries a belief yet
+  averages_set_ = false;
+  resample_pending_ = false;
+}
+
+long long ParticleFilter::Predict(const core::Pose2& delta) {
+  const MotionStep step = motion_.Decompose(delta);
+  if (resample_pending_) return Resample(step);
+  for (Particle& p : particles_) p.pose = MotionModel::Sample(p.pose, step, rng_);
+  return -1;
+}
+
+CorrectionInfo ParticleFilter::Correct(const SensorModel& model, const ScanBeams& beams) {
+  CorrectionInfo info;
+  info.beams = model.ScoredBeams(beams);
+  if (info.beams == 0 || particles_.empty()) {
+    info.ess = EffectiveSampleSize();
+    return info;
+  }
+  model.LogLikelihood(beams, particles_, &log_likelihood_);
+  // The recovery's average over the particles that carry the belief (not last resampling's
+  // random ones, which would keep the average low and the injection going after a recovery).
+  const bool all_injected =
+      std::all_of(injected_.begin(), injected_.end(), [](uint8_t v) { return v; });
+  double prior = 0, avg = 0, log_max = -INFINITY;
+  for (size_t k = 0; k < particles_.size(); ++k) {
+    const double l = log_likelihood_[k];
+    log_max = std::max(log_max, std::log(particles_[k].weight) + l);
+    if (!all_injected && injected_[k]) continue;
+    prior += particles_[k].weight;
+    avg += particles_[k].weight * std::exp(l / info.beams);
+  }
+  info.mean_beam_likelihood = avg / prior;
+  const double log_avg = std::log(std::max(info.mean_beam_likelihood, 1e-300));
+  if (!averages_set_) {
+    log_w_slow_ = log_w_fast_ = log_avg;
+    averages_set_ = true;
+  } else {
+    const double as = options_.alpha_slow, af = options_.alpha_fast;
+    if (as > 0) log_w_slow_ = LogAdd(std::log1p(-as) + log_w_slow_, std::log(as) + log_avg);
+    if (af > 0) log_w_fast_ = LogAdd(std::log1p(-af) + log_w_fast_, std::log(af) + log_avg);
+  }
+  info.beta = Temper();
+  double total = 0;
+  log_max = -INFINITY;
+  for (size_t k = 0; k < particles_.size(); ++k) {
+    log_likelihood_[k] = std::log(particles_[k].weight) + info.beta * log_likelihood_[k];
+    log_max = std::max(log_max, log_likelihood_[k]);
+  }
+  for (size_t k = 0; k < particles_.size(); ++k) {
+    Particle& p = particles_[k];
+    p.weight = std::exp(log_likelihood_[k] - log_max);
+    total += p.weight;
+  }
+  for (Particle& p : particles_) p.weight /= total;
+  info.ess = EffectiveSampleSize();
+  // Resample when the weights degenerated, and also when the sample is larger than KLD-sampling
+  // needs for the bins it spans: otherwise a well-spread cloud whose weights stay even (a
+  // converged global localization) would never shrink.
+  const size_t n = particles_.size();
+  const auto bound = static_cast<size_t>(
+      std::max(KldBound(bins_.CountBins(particles_), options_.kld_err, options_.kld_z),
+               static_cast<long long>(options_.min_particles)));
+  resample_pending_ = info.ess < options_.resample_threshold * n || n > bound;
+  return info;
+}
+
+double ParticleFilter::TemperedEss(double beta) const {
+  double log_max = -INFINITY;
+  for (size_t k = 0; k < particles_.size(); ++k) {
+    log_max = std::max(log_max, std::log(particles_[k].weight) + beta * log_likelihood_[k]);
+  }
+  double sum = 0, sum2 = 0;
+  for (size_t k = 0; k < particles_.size(); ++k) {
+    const double w = std::exp(std::log(particles_[k].weight) + beta * log_likelihood_[k] - log_max);
+    sum += w;
+    sum2 += w * w;
+  }
+  return sum * sum / sum2;
+}
+
+double ParticleFilter::Temper() const {
+  if (options_.min_ess <= 0) return 1.0;
+  const double target = options_.min_ess * EffectiveSampleSize();
+  if (TemperedEss(1.0) >= target) return 1.0;
+  // The effective sample size falls as beta grows: bisect for the largest beta that keeps it.
+  double lo = 0, hi = 1;
+  for (int k = 0; k < 30; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (TemperedEss(mid) >= target ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+double ParticleFilter::EffectiveSampleSize() const {
+  double sum2 = 0;
+  for (const Particle& p : particles_) sum2 += p.weight * p.weight;
+  return sum2 > 0 ? 1.0 / sum2 : 0.0;
+}
+
+double ParticleFilter::InjectionProbability() const {
+  if (options_.alpha_slow <= 0 || !averages_set_) return 0;
+  return std::max(0.0, 1.0 - std::exp(log_w_fast_ - log_w_slow_));
+}
+
+void ParticleFilter::DrawMoved(size_t n, const MotionStep& step) {
+  drawn_.clear();
+  const double share = 1.0 / n;
+  const double r = rng_.Uniform() * share;
+  size_t i = 0;
+  double c = particles_[0].weight;
+  for (size_t m = 0; m < n; ++m) {
+    const double u = r + m * share;
+    while (u > c && i + 1 < particles_.size()) c += particles_[++i].weight;
+    drawn_.push_back({MotionModel::Sample(particles_[i].pose, step, rng_), share});
+  }
+}
+
+long long ParticleFilter::Resample(const MotionStep& step) {
+  resample_pending_ = false;
+  // KLD-sampling: grow the sample until it holds the bound for the bins it fills.
+  const auto lo = static_cast<size_t>(options_.min_particles);
+  const auto hi = static_cast<size_t>(options_.max_particles);
+  size_t n = lo;
+  while (true) {
+    DrawMoved(n, step);
+    const long long bound = KldBound(bins_.CountBins(drawn_), options_.kld_err, options_.kld_z);
+    const size_t need = std::clamp(static_cast<size_t>(std::max(bound, 0LL)), lo, hi);
+    if (need <= n) break;
+    n = need;
+  }
+  const double p_random = InjectionProbability();
+  long long injected = 0;
+  injected_.assign(drawn_.size(), 0);
+  if (p_random > 0 && !free_.empty()) {
+    for (size_t k = 0; k < drawn_.size(); ++k) {
+      if (rng_.Uniform() >= p_random) continue;
+      drawn_[k].pose = free_.Sample(rng_);
+      injected_[k] = 1;
+      ++injected;
+    }
+  }
+  particles_.swap(drawn_);
+  return injected;
+}
+
+}  // namespace autonav::localize
