@@ -30,7 +30,8 @@ struct Flags {
 };
 
 void SetParams(const Flags& f, autonav::slam::SlamOptions* options) {
-  options->local.resolution = options->map.resolution = f.resolution;
+  options->local.resolution = options->map.resolution = options->refinement.resolution =
+      f.resolution;
   for (const std::string& p : f.params) {
     size_t eq = p.find('=');
     if (eq == std::string::npos || eq == 0)

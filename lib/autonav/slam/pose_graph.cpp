@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
+#include <utility>
 
 namespace autonav::slam {
 namespace {
@@ -35,7 +37,7 @@ void PoseGraph::AddNode(double t, const core::Pose2& local, std::vector<core::Ve
                             core::Between(submaps_.all()[s]->local_pose, local), 1, false});
   }
   for (const auto& [s, stack] : stacks_) {
-    if (stack && Sampled()) SearchLoop(id, s);
+    if (stack && Sampled()) SearchLoop(id, s, options_.search, options_.min_score);
   }
   if (++nodes_since_optimization_ >= options_.optimize_every)
     Optimize(options_.optimizer.max_iterations, false);
@@ -48,11 +50,12 @@ void PoseGraph::SubmapsFinished(const std::vector<int>& ids) {
         std::make_unique<PrecomputationStack>(submaps_.all()[s]->grid, options_.search.depth);
     counts_.precompute_seconds += SecondsSince(start);
     for (int n = 0; n < static_cast<int>(nodes_.size()); ++n)
-      if (Sampled()) SearchLoop(n, s);
+      if (Sampled()) SearchLoop(n, s, options_.search, options_.min_score);
   }
 }
 
-void PoseGraph::SearchLoop(int node, int submap) {
+void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& window,
+                           double min_score) {
   const PoseGraphNode& n = nodes_[node];
   if (std::find(n.submaps.begin(), n.submaps.end(), submap) != n.submaps.end()) return;
   const core::Pose2& s_global = submap_global_.at(submap);
@@ -64,8 +67,8 @@ void PoseGraph::SearchLoop(int node, int submap) {
   // The node's pose in the submap's grid (local SLAM frame of the submap).
   core::Pose2 initial = core::Compose(s.local_pose, core::Between(s_global, n.global));
   ++counts_.searches;
-  std::optional<ScanMatch> match = MatchBranchAndBound(
-      s.grid, *stacks_.at(submap), n.points, initial, options_.min_score, options_.search);
+  std::optional<ScanMatch> match =
+      MatchBranchAndBound(s.grid, *stacks_.at(submap), n.points, initial, min_score, window);
   if (match) {
     Refinement fine = RefineScanPose(s.grid, n.points, match->pose, match->pose, options_.refine);
     constraints_.push_back({Constraint::Kind::kLoop, submap, node,
@@ -75,6 +78,17 @@ void PoseGraph::SearchLoop(int node, int submap) {
     ++counts_.rejected;
   }
   counts_.search_seconds += SecondsSince(start);
+}
+
+void PoseGraph::DenseSearch() {
+  std::set<std::pair<int, int>> linked;
+  for (const Constraint& c : constraints_) linked.insert({c.node, c.submap});
+  const long long before = counts_.accepted;
+  for (int n = 0; n < static_cast<int>(nodes_.size()); ++n)
+    for (const auto& [s, stack] : stacks_)
+      if (stack && !linked.count({n, s}))
+        SearchLoop(n, s, options_.dense_search, options_.dense_min_score);
+  counts_.dense_accepted += counts_.accepted - before;
 }
 
 std::vector<PoseEdge> PoseGraph::Edges(int submap_count) const {

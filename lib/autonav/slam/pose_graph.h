@@ -22,11 +22,16 @@ struct PoseGraphOptions {
   OptimizerOptions optimizer{1, 50, 1e-6};
   BranchAndBoundOptions search;         // the loop-closure search window and pyramid depth
   double max_constraint_distance = 15;  // metres between a node and a submap's origin
-  double min_score = 0.65;              // to accept a loop-closure match
+  double min_score = 0.55;              // to accept a loop-closure match
   double sampling_ratio = 0.3;          // share of (node, submap) pairs tried
   RefineOptions refine{1, 1, 1, 30};    // sub-cell refinement of a loop-closure match
   int optimize_every = 30;              // nodes between optimisations
-  double outlier_threshold = 8;         // whitened error that marks a loop closure wrong
+  // The dense pass at the end: once the graph is consistent, every node is matched against every
+  // nearby finished submap in a small window, which needs a lower score to be safe and averages
+  // out the error of single matches.
+  BranchAndBoundOptions dense_search{0.3, 0.0873, 0.004, 4};
+  double dense_min_score = 0.5;
+  double outlier_threshold = 8;  // whitened error that marks a loop closure wrong
 };
 
 struct PoseGraphNode {
@@ -48,10 +53,11 @@ struct Constraint {
 };
 
 struct PoseGraphCounts {
-  long long searches = 0;  // loop-closure matches tried
-  long long accepted = 0;  // scored at least min_score
-  long long rejected = 0;  // scored below
-  long long removed = 0;   // accepted, then dropped as outliers after optimisation
+  long long searches = 0;        // loop-closure matches tried
+  long long dense_accepted = 0;  // of `accepted`, found by the dense pass
+  long long accepted = 0;        // scored at least min_score
+  long long rejected = 0;        // scored below
+  long long removed = 0;         // accepted, then dropped as outliers after optimisation
   long long optimizations = 0;
   double search_seconds = 0;
   double optimize_seconds = 0;
@@ -70,6 +76,8 @@ class PoseGraph {
                const std::vector<int>& submaps);
   // To be called after AddNode when submaps were finished by that insertion.
   void SubmapsFinished(const std::vector<int>& ids);
+  // The dense pass (see PoseGraphOptions::dense_search).
+  void DenseSearch();
   // Adds a constraint directly (tests inject false loop closures this way).
   void AddConstraint(const Constraint& constraint) { constraints_.push_back(constraint); }
   // Optimises (with outlier removal) now.
@@ -88,7 +96,7 @@ class PoseGraph {
   }
 
  private:
-  void SearchLoop(int node, int submap);
+  void SearchLoop(int node, int submap, const BranchAndBoundOptions& window, double min_score);
   bool Sampled();
   std::vector<PoseEdge> Edges(int submap_count) const;
   void RemoveOutliers(const std::vector<core::Pose2>& poses, int submap_count);

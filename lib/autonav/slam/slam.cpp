@@ -42,6 +42,18 @@ void Slam::Finish() {
   local_->Finish();
   graph_->SubmapsFinished(local_->submaps().just_finished());
   graph_->Optimize(options_.final_iterations, true);
+  if (options_.dense_pass != 0) {
+    graph_->DenseSearch();
+    graph_->Optimize(options_.final_iterations, true);
+  }
+  auto start = std::chrono::steady_clock::now();
+  std::vector<core::Pose2> local;
+  for (const PoseGraphNode& n : graph_->nodes()) {
+    refined_.push_back(n.global);
+    local.push_back(n.local);
+  }
+  RefineAgainstMap(node_data_, local, options_.refinement, &refined_);
+  refine_seconds_ = SecondsSince(start);
 }
 
 core::Trajectory Slam::Trajectory() const {
@@ -51,18 +63,16 @@ core::Trajectory Slam::Trajectory() const {
     core::Pose2 pose = s.local;
     if (s.node >= 0) {
       const PoseGraphNode& n = nodes[s.node];
-      pose = core::Compose(n.global, core::Between(n.local, s.local));
+      const core::Pose2& global =
+          s.node < static_cast<int>(refined_.size()) ? refined_[s.node] : n.global;
+      pose = core::Compose(global, core::Between(n.local, s.local));
     }
     trajectory.poses.push_back({s.t, pose.x, pose.y, pose.theta});
   }
   return trajectory;
 }
 
-grid::Map Slam::BuildMap() const {
-  std::vector<core::Pose2> poses;
-  for (const PoseGraphNode& n : graph_->nodes()) poses.push_back(n.global);
-  return slam::BuildMap(node_data_, poses, options_.map);
-}
+grid::Map Slam::BuildMap() const { return slam::BuildMap(node_data_, refined_, options_.map); }
 
 void Slam::FillStats(core::Stats* stats) const {
   const PoseGraphCounts& c = graph_->counts();
@@ -73,6 +83,7 @@ void Slam::FillStats(core::Stats* stats) const {
   stats->Set("loop_searches", c.searches);
   stats->Set("loop_closures_accepted", c.accepted);
   stats->Set("loop_closures_rejected", c.rejected);
+  stats->Set("loop_closures_dense", c.dense_accepted);
   stats->Set("loop_closures_removed", c.removed);
   stats->Set("optimizations", c.optimizations);
   stats->Set("seconds_filter", filter_seconds_);
@@ -81,6 +92,7 @@ void Slam::FillStats(core::Stats* stats) const {
   stats->Set("seconds_precompute", c.precompute_seconds);
   stats->Set("seconds_loop_search", c.search_seconds);
   stats->Set("seconds_optimize", c.optimize_seconds);
+  stats->Set("seconds_map_refinement", refine_seconds_);
 }
 
 }  // namespace autonav::slam

@@ -10,6 +10,7 @@
 #include "autonav/grid/map.h"
 #include "autonav/slam/local_slam.h"
 #include "autonav/slam/map_builder.h"
+#include "autonav/slam/map_refinement.h"
 #include "autonav/slam/pose_graph.h"
 #include "autonav/slam/range_data.h"
 
@@ -19,10 +20,14 @@ struct SlamOptions {
   RangeOptions range;
   double voxel_size = 0.025;  // points kept for insertion (and the final map)
   AdaptiveVoxelOptions matching_filter{0.5, 200, 50};
-  AdaptiveVoxelOptions loop_filter{0.9, 100, 50};
+  // Loop closure uses echoes up to 20 m: farther ones move most under a small heading error and
+  // fall where a small submap has no walls, which lowers the score of true matches.
+  AdaptiveVoxelOptions loop_filter{0.9, 100, 20};
   LocalSlamOptions local;
   PoseGraphOptions global;
   int final_iterations = 200;
+  int dense_pass = 1;  // 1: the dense pass of PoseGraphOptions::dense_search at the end
+  MapRefinementOptions refinement;
   MapOptions map;
 };
 
@@ -58,9 +63,12 @@ class Slam {
   std::unique_ptr<LocalSlam> local_;
   std::unique_ptr<PoseGraph> graph_;
   std::vector<ScanRecord> scans_;
-  std::vector<RangeData> node_data_;  // robot-frame range data of each node, for the final map
+  std::vector<RangeData> node_data_;
+  std::vector<core::Pose2> refined_;  // node poses after the map refinement  // robot-frame range
+                                      // data of each node, for the final map
   long long matched_ = 0;
   double filter_seconds_ = 0;
+  double refine_seconds_ = 0;
 };
 
 }  // namespace autonav::slam

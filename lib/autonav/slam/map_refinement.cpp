@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/slam/map_refinement.h"
+
+#include "autonav/slam/map_builder.h"
+#include "autonav/slam/pose_graph_optimizer.h"
+
+namespace autonav::slam {
+
+void RefineAgainstMap(const std::vector<RangeData>& scans, const std::vector<core::Pose2>& local,
+                      const MapRefinementOptions& options, std::vector<core::Pose2>* poses) {
+  const int n = static_cast<int>(poses->size());
+  if (n < 2) return;
+  MapOptions map;
+  map.resolution = options.resolution;
+  map.hit_probability = options.hit_probability;
+  map.miss_probability = options.miss_probability;
+  for (int round = 0; round < options.rounds; ++round) {
+    ProbabilityGrid grid = BuildProbabilityGrid(scans, *poses, map);
+    // Variable 0 is the fixed map frame; node k is variable k + 1.
+    std::vector<core::Pose2> variables{core::Pose2{}};
+    std::vector<PoseEdge> edges;
+    for (int k = 0; k < n; ++k) {
+      const core::Pose2& p = (*poses)[k];
+      Refinement fine = RefineScanPose(grid, scans[k].returns, p, p, options.refine);
+      variables.push_back(p);
+      edges.push_back({0, k + 1, fine.pose, options.prior_sigma_translation,
+                       options.prior_sigma_rotation, true});
+      if (k > 0)
+        edges.push_back({k, k + 1, core::Between(local[k - 1], local[k]),
+                         options.motion_sigma_translation, options.motion_sigma_rotation, false});
+    }
+    OptimizePoseGraph(&variables, edges, 0, {1, 50, 1e-6});
+    for (int k = 0; k < n; ++k) (*poses)[k] = variables[k + 1];
+  }
+}
+
+}  // namespace autonav::slam

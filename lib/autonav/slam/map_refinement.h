@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <vector>
+
+#include "autonav/core/pose2.h"
+#include "autonav/slam/range_data.h"
+#include "autonav/slam/scan_refiner.h"
+
+namespace autonav::slam {
+
+// A last polish after the pose graph: scan-to-map alignment of every node against the map of all
+// nodes, fused with the local-SLAM motion between consecutive nodes. Submaps are rigid, so the
+// pose graph leaves the error that accumulated inside each submap; matching each scan against the
+// whole map, where many passes overlap, averages it out. Each round builds the map at the current
+// poses, refines every node against it (Levenberg–Marquardt on the bicubic grid), and solves for
+// poses that fit both the refined poses (as priors) and the local motion (as edges).
+struct MapRefinementOptions {
+  int rounds = 3;
+  double resolution = 0.05;
+  double hit_probability = 0.75;
+  double miss_probability = 0.4;
+  RefineOptions refine{1, 1, 1, 30};
+  double prior_sigma_translation = 0.03, prior_sigma_rotation = 0.01;
+  double motion_sigma_translation = 0.02, motion_sigma_rotation = 0.01;
+};
+
+// `poses` (global) are refined in place; `local` are the local SLAM poses of the same nodes (their
+// consecutive differences are the motion edges); `scans` the robot-frame range data.
+void RefineAgainstMap(const std::vector<RangeData>& scans, const std::vector<core::Pose2>& local,
+                      const MapRefinementOptions& options, std::vector<core::Pose2>* poses);
+
+}  // namespace autonav::slam

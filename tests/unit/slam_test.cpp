@@ -1,0 +1,289 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "autonav/core/error.h"
+#include "autonav/slam/branch_and_bound_matcher.h"
+#include "autonav/slam/correlative_matcher.h"
+#include "autonav/slam/pose_graph_optimizer.h"
+#include "autonav/slam/probability_grid.h"
+#include "autonav/slam/range_inserter.h"
+#include "autonav/slam/scan_refiner.h"
+#include "autonav/slam/slam_params.h"
+
+namespace autonav::slam {
+namespace {
+
+using core::Pose2;
+using core::Vec2;
+
+TEST(ProbabilityGrid, ValuesRoundTripWithinOneStep) {
+  for (float p : {0.1f, 0.25f, 0.5f, 0.75f, 0.9f})
+    EXPECT_NEAR(ValueToProbability(ProbabilityToValue(p)), p, 1e-4);
+  EXPECT_EQ(ValueToProbability(kUnknownValue), kMinProbability);
+  EXPECT_EQ(ProbabilityToValue(0.99f), kMaxValue);  // clamped
+}
+
+TEST(ProbabilityGrid, HitAndMissMultiplyTheOdds) {
+  ProbabilityGrid grid(0.1, {0, 0}, 8);
+  RangeInserter inserter(0.6, 0.4);
+  // One beam from (0.05, 0.05) along +x ending in the cell of (0.35, 0.05).
+  RangeData data{{0.05, 0.05}, {{0.35, 0.05}}, {}};
+  inserter.Insert(data, &grid);
+  int hi, hj, oi, oj;
+  grid.CellOf({0.35, 0.05}, &hi, &hj);
+  grid.CellOf({0.05, 0.05}, &oi, &oj);
+  EXPECT_NEAR(grid.Probability(hi, hj), 0.6, 1e-4);  // unknown takes the hit probability
+  for (int i = oi; i < hi; ++i) EXPECT_NEAR(grid.Probability(i, oj), 0.4, 1e-4);
+  EXPECT_FALSE(grid.IsKnown(hi + 1, hj));  // nothing beyond the echo
+  inserter.Insert(data, &grid);
+  // odds 1.5 * 1.5 = 2.25 -> p = 0.6923; miss: (2/3)^2 -> p = 0.3077.
+  EXPECT_NEAR(grid.Probability(hi, hj), 2.25 / 3.25, 1e-4);
+  EXPECT_NEAR(grid.Probability(oi, oj), (4.0 / 9) / (13.0 / 9), 1e-4);
+  // Many hits saturate at kMaxProbability and never reach certainty.
+  for (int k = 0; k < 50; ++k) inserter.Insert(data, &grid);
+  EXPECT_NEAR(grid.Probability(hi, hj), kMaxProbability, 1e-4);
+}
+
+TEST(ProbabilityGrid, ACellChangesOncePerScan) {
+  ProbabilityGrid grid(0.1, {0, 0}, 8);
+  RangeInserter inserter(0.6, 0.4);
+  // Two echoes in one cell and a second beam crossing it: one hit, no miss.
+  RangeData data{{0.05, 0.05}, {{0.32, 0.05}, {0.34, 0.06}, {0.55, 0.05}}, {}};
+  inserter.Insert(data, &grid);
+  int i, j;
+  grid.CellOf({0.33, 0.05}, &i, &j);
+  EXPECT_NEAR(grid.Probability(i, j), 0.6, 1e-4);
+}
+
+TEST(ProbabilityGrid, GrowsWithoutMovingCells) {
+  ProbabilityGrid grid(0.05, {0, 0}, 4);
+  grid.GrowToInclude({0.01, 0.01});
+  int i, j;
+  grid.CellOf({0.01, 0.01}, &i, &j);
+  grid.SetProbability(i, j, 0.8f);
+  grid.GrowToInclude({-3.0, 2.0});
+  grid.GrowToInclude({5.0, -1.0});
+  grid.CellOf({0.01, 0.01}, &i, &j);
+  EXPECT_NEAR(grid.Probability(i, j), 0.8, 1e-4);
+  grid.CellOf({-3.0, 2.0}, &i, &j);
+  EXPECT_TRUE(grid.InBounds(i, j));
+}
+
+TEST(TraceCells, VisitsEveryCrossedCellInOrder) {
+  ProbabilityGrid grid(1.0, {0, 0}, 16);
+  std::vector<std::pair<int, int>> cells;
+  Vec2 o = grid.origin();
+  TraceCells(grid, {o.x + 0.5, o.y + 0.5}, {o.x + 3.5, o.y + 1.5},
+             [&](int i, int j) { cells.emplace_back(i, j); });
+  // From cell (0,0) to (3,1), excluding the end cell: 0,0 1,0 (crosses y=1 at x=2) 2,1? The line
+  // y = 0.5 + (x - 0.5)/3 crosses y = 1 at x = 2, so the cells are (0,0) (1,0) (2,1)... but first
+  // (1,0) -> (2,0) at x = 2 exactly: the tie goes to the j step.
+  ASSERT_EQ(cells.size(), 4u);
+  EXPECT_EQ(cells.front(), std::make_pair(0, 0));
+  for (size_t k = 1; k < cells.size(); ++k) {
+    int di = std::abs(cells[k].first - cells[k - 1].first);
+    int dj = std::abs(cells[k].second - cells[k - 1].second);
+    EXPECT_EQ(di + dj, 1);  // 4-connected steps
+  }
+}
+
+// A room of 6 m x 4 m with a pillar: walls set as occupied cells, free inside.
+ProbabilityGrid RoomGrid(double res) {
+  ProbabilityGrid grid(res, {0, 0}, 16);
+  grid.GrowToInclude({-3.5, -2.5});
+  grid.GrowToInclude({3.5, 2.5});
+  for (int j = 0; j < grid.height(); ++j) {
+    for (int i = 0; i < grid.width(); ++i) {
+      Vec2 c = grid.CellCenter(i, j);
+      // Two cells thick, centred on the wall lines, so the grid has no half-cell bias.
+      bool wall = (std::abs(std::abs(c.x) - 3) < res && std::abs(c.y) <= 2) ||
+                  (std::abs(std::abs(c.y) - 2) < res && std::abs(c.x) <= 3);
+      bool pillar = std::abs(c.x - 1) < 0.2 && std::abs(c.y + 0.5) < 0.2;
+      bool inside = std::abs(c.x) < 3 && std::abs(c.y) < 2;
+      if (wall || pillar)
+        grid.SetProbability(i, j, 0.9f);
+      else if (inside)
+        grid.SetProbability(i, j, 0.1f);
+    }
+  }
+  return grid;
+}
+
+// Points on the room's walls and pillar seen from `pose`, in the robot frame.
+std::vector<Vec2> RoomPoints(const Pose2& pose) {
+  std::vector<Vec2> world;
+  for (double t = -3; t <= 3; t += 0.1) world.push_back({t, 2}), world.push_back({t, -2});
+  for (double t = -2; t <= 2; t += 0.1) world.push_back({3, t}), world.push_back({-3, t});
+  for (double t = 0.8; t <= 1.2; t += 0.05) world.push_back({t, -0.3});
+  std::vector<Vec2> local;
+  Pose2 inverse = core::Inverse(pose);
+  for (const Vec2& p : world) local.push_back(inverse.Apply(p));
+  return local;
+}
+
+TEST(CorrelativeMatcher, RecoversAKnownOffset) {
+  ProbabilityGrid grid = RoomGrid(0.05);
+  const Pose2 truth{0.4, -0.3, 0.2};
+  std::vector<Vec2> points = RoomPoints(truth);
+  CorrelativeOptions options;
+  ScanMatch match = MatchCorrelative(grid, points, {0.55, -0.2, 0.12}, options);
+  // Within a cell and an angular step or two (the prior's pull shifts it a little).
+  EXPECT_NEAR(match.pose.x, truth.x, 0.05);
+  EXPECT_NEAR(match.pose.y, truth.y, 0.05);
+  EXPECT_NEAR(match.pose.theta, truth.theta, 0.02);
+  // The refinement goes below the cell size.
+  Refinement fine = RefineScanPose(grid, points, match.pose, match.pose, {1, 0.1, 0.1, 50});
+  EXPECT_NEAR(fine.pose.x, truth.x, 0.015);
+  EXPECT_NEAR(fine.pose.y, truth.y, 0.015);
+  EXPECT_NEAR(fine.pose.theta, truth.theta, 0.005);
+}
+
+TEST(ScanRefiner, InterpolationGradientMatchesFiniteDifferences) {
+  ProbabilityGrid grid = RoomGrid(0.05);
+  for (Vec2 p : {Vec2{2.97, 0.31}, Vec2{1.18, -0.33}, Vec2{-0.5, 1.96}}) {
+    Vec2 g;
+    InterpolateProbability(grid, p, &g);
+    const double h = 1e-4;
+    Vec2 unused;
+    double dx = (InterpolateProbability(grid, {p.x + h, p.y}, &unused) -
+                 InterpolateProbability(grid, {p.x - h, p.y}, &unused)) /
+                (2 * h);
+    double dy = (InterpolateProbability(grid, {p.x, p.y + h}, &unused) -
+                 InterpolateProbability(grid, {p.x, p.y - h}, &unused)) /
+                (2 * h);
+    EXPECT_NEAR(g.x, dx, 0.02 * (1 + std::abs(dx)));
+    EXPECT_NEAR(g.y, dy, 0.02 * (1 + std::abs(dy)));
+  }
+}
+
+TEST(BranchAndBound, EqualsBruteForceOnRandomGrids) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> prob(0.1f, 0.9f);
+  for (int trial = 0; trial < 20; ++trial) {
+    ProbabilityGrid grid(0.1, {0, 0}, 16);
+    grid.GrowToInclude({3.0, 3.0});
+    for (int j = 0; j < grid.height(); ++j)
+      for (int i = 0; i < grid.width(); ++i)
+        if (rng() % 4 != 0) grid.SetProbability(i, j, prob(rng));
+    std::vector<Vec2> points;
+    std::uniform_real_distribution<double> coord(-0.8, 0.8);
+    for (int k = 0; k < 15; ++k) points.push_back({coord(rng), coord(rng)});
+    BranchAndBoundOptions options{0.6, 0.3, 0.05, 1 + trial % 5};
+    PrecomputationStack stack(grid, options.depth);
+    const Pose2 initial{0.3, 0.2, 0.1};
+    auto fast = MatchBranchAndBound(grid, stack, points, initial, 0.3, options);
+    auto brute = MatchBruteForce(grid, points, initial, 0.3, options);
+    ASSERT_EQ(fast.has_value(), brute.has_value()) << trial;
+    if (!fast) continue;
+    EXPECT_DOUBLE_EQ(fast->score, brute->score) << trial;
+  }
+}
+
+TEST(BranchAndBound, FindsTheRoomPoseFromFarAway) {
+  ProbabilityGrid grid = RoomGrid(0.05);
+  const Pose2 truth{-1.2, 0.7, -0.35};
+  BranchAndBoundOptions options{2.0, 0.6, 0.005, 6};
+  PrecomputationStack stack(grid, options.depth);
+  auto match = MatchBranchAndBound(grid, stack, RoomPoints(truth), {0.3, -0.5, 0.0}, 0.5, options);
+  ASSERT_TRUE(match.has_value());
+  EXPECT_NEAR(match->pose.x, truth.x, 0.05);
+  EXPECT_NEAR(match->pose.y, truth.y, 0.05);
+  EXPECT_NEAR(match->pose.theta, truth.theta, 0.02);  // two angular steps: the walls are flat
+  EXPECT_FALSE(MatchBranchAndBound(grid, stack, RoomPoints(truth), {0.3, -0.5, 0.0}, 0.95, options)
+                   .has_value());
+}
+
+// A square loop of 4 x 10 poses, 1 m apart, turning left at the corners.
+std::vector<Pose2> SquareLoop() {
+  std::vector<Pose2> poses;
+  Pose2 p;
+  for (int side = 0; side < 4; ++side) {
+    for (int k = 0; k < 10; ++k) {
+      poses.push_back(p);
+      p = core::Compose(p, {1, 0, k == 9 ? std::numbers::pi / 2 : 0});
+    }
+  }
+  return poses;
+}
+
+TEST(PoseGraphOptimizer, ClosesASyntheticLoopExactly) {
+  std::vector<Pose2> truth = SquareLoop();
+  std::vector<PoseEdge> edges;
+  const int n = static_cast<int>(truth.size());
+  for (int k = 0; k + 1 < n; ++k)
+    edges.push_back({k, k + 1, core::Between(truth[k], truth[k + 1])});
+  edges.push_back({n - 1, 0, core::Between(truth[n - 1], truth[0]), 0.02, 0.01, true});
+  // Start from a drifted guess: every step turned by 0.02 rad too much.
+  std::vector<Pose2> poses{truth[0]};
+  for (int k = 0; k + 1 < n; ++k) {
+    Pose2 step = core::Between(truth[k], truth[k + 1]);
+    step.theta += 0.02;
+    poses.push_back(core::Compose(poses.back(), step));
+  }
+  OptimizePoseGraph(&poses, edges, 0, {1, 100, 1e-12});
+  for (int k = 0; k < n; ++k) {
+    EXPECT_NEAR(poses[k].x, truth[k].x, 1e-5) << k;
+    EXPECT_NEAR(poses[k].y, truth[k].y, 1e-5) << k;
+    EXPECT_NEAR(core::NormalizeAngle(poses[k].theta - truth[k].theta), 0, 1e-6) << k;
+  }
+}
+
+TEST(PoseGraphOptimizer, HuberExposesAFalseLoopClosure) {
+  std::vector<Pose2> truth = SquareLoop();
+  const int n = static_cast<int>(truth.size());
+  std::vector<PoseEdge> edges;
+  for (int k = 0; k + 1 < n; ++k)
+    edges.push_back({k, k + 1, core::Between(truth[k], truth[k + 1]), 0.05, 0.02, false});
+  for (int k = 0; k < 10; ++k)  // true closures between the last side and the start
+    edges.push_back({n - 1 - k, 0, core::Between(truth[n - 1 - k], truth[0]), 0.02, 0.01, true});
+  // A false closure: node 15 "seen" 3 m and 0.5 rad away from where it is relative to node 35.
+  const size_t false_edge = edges.size();
+  edges.push_back(
+      {35, 15, core::Compose(core::Between(truth[35], truth[15]), {3, 1, 0.5}), 0.02, 0.01, true});
+  auto worst_error = [&](const std::vector<Pose2>& poses) {
+    double worst = 0;
+    for (int k = 0; k < n; ++k)
+      worst = std::max(worst, std::hypot(poses[k].x - truth[k].x, poses[k].y - truth[k].y));
+    return worst;
+  };
+  auto whitened = [](const PoseEdge& e, const std::vector<Pose2>& poses) {
+    double r[3];
+    EdgeError(e, poses, r);
+    return std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  };
+  std::vector<Pose2> robust = truth;
+  OptimizePoseGraph(&robust, edges, 0, {1, 200, 1e-12});
+  std::vector<PoseEdge> plain_edges = edges;
+  for (PoseEdge& e : plain_edges) e.robust = false;
+  std::vector<Pose2> plain = truth;
+  OptimizePoseGraph(&plain, plain_edges, 0, {1, 200, 1e-12});
+  // The Huber loss bends the map less than least squares does ...
+  EXPECT_LT(worst_error(robust), worst_error(plain));
+  // ... and leaves the false closure far off while every true edge fits: the outlier test the
+  // pose graph runs (PoseGraphOptions::outlier_threshold = 8) tells them apart.
+  EXPECT_GT(whitened(edges[false_edge], robust), 8);
+  for (size_t k = 0; k < false_edge; ++k) EXPECT_LT(whitened(edges[k], robust), 8) << k;
+  // Without it the loop closes exactly again.
+  edges.pop_back();
+  OptimizePoseGraph(&robust, edges, 0, {1, 200, 1e-12});
+  EXPECT_LT(worst_error(robust), 1e-4);
+}
+
+TEST(SlamParams, RejectsUnknownNamesAndBadValues) {
+  SlamOptions options;
+  SetSlamParam(&options, "scans_per_submap", "12");
+  EXPECT_EQ(options.local.scans_per_submap, 12);
+  SetSlamParam(&options, "loop_min_score", "0.6");
+  EXPECT_DOUBLE_EQ(options.global.min_score, 0.6);
+  EXPECT_THROW(SetSlamParam(&options, "no_such", "1"), core::UsageError);
+  EXPECT_THROW(SetSlamParam(&options, "hit", "0.3"), core::UsageError);
+  EXPECT_THROW(SetSlamParam(&options, "scans_per_submap", "1.5"), core::UsageError);
+}
+
+}  // namespace
+}  // namespace autonav::slam
