@@ -43,6 +43,8 @@ void LocalizeOptions::Validate() const {
           "--alpha-slow", "the recovery rates must lie in [0, 1]");
   Require(f.alpha_slow == 0 || f.alpha_fast > f.alpha_slow, "--alpha-fast",
           "must be greater than --alpha-slow (or set --alpha-slow 0 to disable recovery)");
+  Require(f.recovery_ratio > 0 && f.recovery_ratio <= 1, "--recovery-ratio", "must lie in (0, 1]");
+  Require(f.kidnap_prior > 0 && f.kidnap_prior < 1, "--kidnap-prior", "must lie in (0, 1)");
   Require(f.min_ess >= 0 && f.min_ess <= 1, "--min-ess", "must lie in [0, 1]");
   Require(f.free_clearance >= 0, "--free-clearance", "must be >= 0");
   Require(start.global != start.initial.has_value(), "--initial",
@@ -87,6 +89,12 @@ void LocalizeFlags::Register(CLI::App* app, LocalizeOptions* o) {
   app->add_option("--alpha-slow", f.alpha_slow, "Recovery: slow average rate (0: no recovery)")
       ->capture_default_str();
   app->add_option("--alpha-fast", f.alpha_fast, "Recovery: fast average rate")
+      ->capture_default_str();
+  app->add_option("--recovery-ratio", f.recovery_ratio,
+                  "Recovery: random particles once w_fast falls below this times w_slow")
+      ->capture_default_str();
+  app->add_option("--kidnap-prior", f.kidnap_prior,
+                  "Recovery: prior probability of a kidnapping, the random particles' weight")
       ->capture_default_str();
   app->add_option("--min-ess", f.min_ess,
                   "Temper a scan's likelihood so that the effective sample size keeps this share "

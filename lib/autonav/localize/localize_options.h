@@ -31,12 +31,12 @@ struct MotionOptions {
 // z_max [z >= range_max] + z_rand / range_max. Beams are subsampled to at most `beams`.
 struct SensorOptions {
   std::string model = "likelihood-field";
-  int beams = 30;
+  int beams = 60;
   double z_hit = 0.95;
   double z_short = 0.1;
   double z_max = 0.05;
   double z_rand = 0.05;
-  double sigma_hit = 0.2;     // metres
+  double sigma_hit = 0.1;     // metres
   double lambda_short = 0.1;  // 1/metres
   double max_dist = 2.0;      // metres, the cap of the distance field
   double range_min = 0.0;     // readings at or below this are invalid, metres
@@ -52,7 +52,7 @@ struct SensorOptions {
 // two running averages of the measurement likelihood (Augmented MCL; 0 disables).
 struct FilterOptions {
   int min_particles = 100;
-  int max_particles = 5000;
+  int max_particles = 50000;
   double kld_err = 0.01;
   double kld_z = 0.99;
   double bin_xy = 0.5;                             // metres
@@ -62,8 +62,10 @@ struct FilterOptions {
   double resample_threshold = 0.5;
   double alpha_slow = 0.001;
   double alpha_fast = 0.1;
-  double min_ess = 0;  // tempering: a scan may shrink the effective sample size to no less than
-                       // this share of its value before (0: never temper)
+  double recovery_ratio = 0.5;  // random particles only once w_fast < ratio * w_slow
+  double kidnap_prior = 0.01;   // the prior mass of the random particles (ParticleFilter)
+  double min_ess = 0.1;  // tempering: a scan may shrink the effective sample size to no less than
+                         // this share of its value before (0: never temper)
   double free_clearance = 0.1;  // metres of free space around a random particle (FreeSpace)
 };
 

@@ -87,7 +87,7 @@ ScanResult Localizer::Process(const core::LaserScan& scan, std::vector<Particle>
     if (!first) r.injected = filter_.Predict(delta);
     const ScanBeams beams = PrepareBeams(scan, options_.sensor);
     filter_.Correct(*model_, beams);
-    if (first) r.fit = Fit(beams);
+    if (first && !options_.start.global) r.fit = Fit(beams);
     if (cloud) *cloud = filter_.particles();
     const PoseEstimate e = filter_.Estimate();
     estimate_ = e.mean;

@@ -27,8 +27,9 @@ struct ScanResult {
   core::PoseCovariance covariance;
   size_t particles = 0;
   int clusters = 0;
-  double fit = -1;  // first scan only: the share of its echoes that end within kFitDistance of
-                    // an occupied cell at the best particle (-1: too few echoes to tell)
+  double fit = -1;  // first scan, --initial only: the share of its echoes that end within
+                    // kFitDistance of an occupied cell at the best particle (-1: too few
+                    // echoes to tell, or --global, where the best particle may be anywhere)
 };
 
 // Tracks the robot on a known map scan by scan (amcl as a library): the first scan starts the
@@ -37,7 +38,7 @@ struct ScanResult {
 // must outlive the localizer.
 class Localizer {
  public:
-  static constexpr double kFitDistance = 0.3;  // metres, for ScanResult::fit
+  static constexpr double kFitDistance = 0.1;  // metres, for ScanResult::fit
 
   // Throws core::UsageError when the initial pose lies outside the map, core::InputError when
   // the map has no occupied cell (`map_name` names it).
@@ -93,13 +94,14 @@ struct LocalizeHooks {
 };
 
 // Runs the localizer over every laser scan with a pose in `log` (RAWLASER1 is skipped). Throws
-// core::InputError when the log has no such scan (or no more than --skip), and when the first
-// scan fits the map nowhere near the start (a map that is not the log's, or an --initial pose
-// far off): fewer than kMinFit of its echoes end near an occupied cell at the best particle.
+// core::InputError when the log has no such scan (or no more than --skip), and, with an initial
+// pose, when the first scan fits the map nowhere near it (a map that is not the log's, or an
+// --initial pose far off): fewer than kMinFit of its echoes end near an occupied cell at the
+// best particle.
 LocalizeResult Localize(const LocalizeOptions& options, const grid::Map& map,
                         const std::string& map_name, io::CarmenLogReader& log,
                         const LocalizeHooks& hooks = {});
 
-constexpr double kMinFit = 0.3;
+constexpr double kMinFit = 0.5;
 
 }  // namespace autonav::localize

@@ -10,6 +10,9 @@
 namespace autonav::localize {
 namespace {
 
+// The largest share of random particles (19 per particle of the belief).
+constexpr double kMaxInjection = 0.95;
+
 // log(exp(a) + exp(b)) without overflow.
 double LogAdd(double a, double b) {
   const double m = std::max(a, b);
@@ -123,13 +126,21 @@ CorrectionInfo ParticleFilter::Correct(const SensorModel& model, const ScanBeams
   }
   info.mean_beam_likelihood = avg / prior;
   const double log_avg = std::log(std::max(info.mean_beam_likelihood, 1e-300));
-  if (!averages_set_) {
-    log_w_slow_ = log_w_fast_ = log_avg;
+  // Running averages that start from no history: the sums S += alpha (w - S) from S = 0, read
+  // as S / (1 - (1 - alpha)^t) (bias-corrected, so early on they are plain means of all
+  // corrections, not stuck at the first one's value as amcl's are).
+  const double as = options_.alpha_slow, af = options_.alpha_fast;
+  if (as <= 0 || af <= 0) {
+    // Recovery off.
+  } else if (!averages_set_) {
+    log_w_slow_ = std::log(as) + log_avg;
+    log_w_fast_ = std::log(af) + log_avg;
+    corrections_ = 1;
     averages_set_ = true;
   } else {
-    const double as = options_.alpha_slow, af = options_.alpha_fast;
-    if (as > 0) log_w_slow_ = LogAdd(std::log1p(-as) + log_w_slow_, std::log(as) + log_avg);
-    if (af > 0) log_w_fast_ = LogAdd(std::log1p(-af) + log_w_fast_, std::log(af) + log_avg);
+    log_w_slow_ = LogAdd(std::log1p(-as) + log_w_slow_, std::log(as) + log_avg);
+    log_w_fast_ = LogAdd(std::log1p(-af) + log_w_fast_, std::log(af) + log_avg);
+    ++corrections_;
   }
   info.beta = Temper();
   double total = 0;
@@ -145,14 +156,18 @@ CorrectionInfo ParticleFilter::Correct(const SensorModel& model, const ScanBeams
   }
   for (Particle& p : particles_) p.weight /= total;
   info.ess = EffectiveSampleSize();
-  // Resample when the weights degenerated, and also when the sample is larger than KLD-sampling
+  // Resample when the weights degenerated; also when the sample is larger than KLD-sampling
   // needs for the bins it spans: otherwise a well-spread cloud whose weights stay even (a
   // converged global localization) would never shrink.
   const size_t n = particles_.size();
   const auto bound = static_cast<size_t>(
       std::max(KldBound(bins_.CountBins(particles_), options_.kld_err, options_.kld_z),
                static_cast<long long>(options_.min_particles)));
-  resample_pending_ = info.ess < options_.resample_threshold * n || n > bound;
+  // And when the recovery asks for random particles, which only a resampling adds: after a
+  // kidnapping every particle may be equally wrong, the weights stay even and the effective
+  // sample size high.
+  resample_pending_ =
+      info.ess < options_.resample_threshold * n || n > bound || InjectionProbability() > 0;
   return info;
 }
 
@@ -190,8 +205,14 @@ double ParticleFilter::EffectiveSampleSize() const {
 }
 
 double ParticleFilter::InjectionProbability() const {
-  if (options_.alpha_slow <= 0 || !averages_set_) return 0;
-  return std::max(0.0, 1.0 - std::exp(log_w_fast_ - log_w_slow_));
+  const double as = options_.alpha_slow, af = options_.alpha_fast;
+  if (as <= 0 || af <= 0 || !averages_set_) return 0;
+  // log(1 - (1 - alpha)^t), the bias correction of an average after t corrections.
+  auto log_norm = [&](double alpha) {
+    return std::log(-std::expm1(corrections_ * std::log1p(-alpha)));
+  };
+  const double log_ratio = (log_w_fast_ - log_norm(af)) - (log_w_slow_ - log_norm(as));
+  return std::max(0.0, 1.0 - std::exp(log_ratio) / options_.recovery_ratio);
 }
 
 void ParticleFilter::DrawMoved(size_t n, const MotionStep& step) {
@@ -220,16 +241,29 @@ long long ParticleFilter::Resample(const MotionStep& step) {
     if (need <= n) break;
     n = need;
   }
-  const double p_random = InjectionProbability();
+  // Random particles come on top of the belief's sample, n p / (1 - p) of them (at most
+  // max_particles in all), so that the draws are the mixture (1 - p) belief + p uniform and a
+  // strong recovery searches with many particles without thinning the belief.
+  const double p_random = std::min(InjectionProbability(), kMaxInjection);
   long long injected = 0;
   injected_.assign(drawn_.size(), 0);
   if (p_random > 0 && !free_.empty()) {
-    for (size_t k = 0; k < drawn_.size(); ++k) {
-      if (rng_.Uniform() >= p_random) continue;
-      drawn_[k].pose = free_.Sample(rng_);
-      injected_[k] = 1;
-      ++injected;
-    }
+    const size_t n = drawn_.size();
+    const auto wanted = static_cast<size_t>(std::lround(n * p_random / (1 - p_random)));
+    const size_t extra = std::min(wanted, hi > n ? hi - n : 0);
+    // The prior that the robot was kidnapped is only kidnap_prior: importance weights put that
+    // share, not p, on the random particles, so one must explain the scans far better than the
+    // belief does before it takes over (in a building of look-alike corridors it otherwise
+    // often would).
+    const double eps = options_.kidnap_prior;
+    const double q = static_cast<double>(extra) / (n + extra);  // the mixture's actual share
+    const double weight = extra > 0 ? (eps / q) * (1 - q) / (1 - eps) / n : 0;
+    for (size_t k = 0; k < extra; ++k) drawn_.push_back({free_.Sample(rng_), weight});
+    injected_.resize(drawn_.size(), 1);
+    injected = static_cast<long long>(extra);
+    double total = 0;
+    for (const Particle& p : drawn_) total += p.weight;
+    for (Particle& p : drawn_) p.weight /= total;
   }
   particles_.swap(drawn_);
   return injected;

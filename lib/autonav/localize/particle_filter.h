@@ -74,7 +74,7 @@ class ParticleFilter {
   const std::vector<Particle>& particles() const { return particles_; }
   size_t size() const { return particles_.size(); }
   bool resample_pending() const { return resample_pending_; }
-  // max(0, 1 - w_fast / w_slow), 0 when recovery is off.
+  // max(0, 1 - w_fast / (recovery_ratio w_slow)), 0 when recovery is off.
   double InjectionProbability() const;
   double EffectiveSampleSize() const;
 
@@ -99,8 +99,9 @@ class ParticleFilter {
   std::vector<Particle> drawn_;
   std::vector<uint8_t> injected_;  // per particle: drawn at random at the last resampling
   std::vector<double> log_likelihood_;
-  double log_w_slow_ = 0;
+  double log_w_slow_ = 0;  // log of the recovery's running sums (see Correct)
   double log_w_fast_ = 0;
+  long long corrections_ = 0;
   bool averages_set_ = false;
   bool resample_pending_ = false;
 };

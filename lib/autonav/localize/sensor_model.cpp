@@ -26,10 +26,15 @@ class LikelihoodFieldModel : public SensorModel {
     auto log_p = [&](double d) {
       return std::log(std::max(o.z_hit * std::exp(-d * d / denom) + rand, 1e-300));
     };
-    table_.resize(field.values().size());
-    for (size_t k = 0; k < table_.size(); ++k)
-      table_[k] = static_cast<float>(log_p(field.values()[k]));
+    // The table has a border of one cell that scores as outside.
+    const int w = width_ + 2, h = height_ + 2;
     outside_ = log_p(o.max_dist);
+    table_.assign(static_cast<size_t>(w) * h, static_cast<float>(outside_));
+    for (int j = 0; j < height_; ++j) {
+      for (int i = 0; i < width_; ++i) {
+        table_[static_cast<size_t>(j + 1) * w + i + 1] = static_cast<float>(log_p(field.At(i, j)));
+      }
+    }
   }
 
   void LogLikelihood(const ScanBeams& b, const std::vector<Particle>& particles,
@@ -38,23 +43,25 @@ class LikelihoodFieldModel : public SensorModel {
     const int n = b.echoes();
     const double* ex = b.ex.data();
     const double* ey = b.ey.data();
+    const size_t stride = static_cast<size_t>(width_) + 2;
     for (size_t k = 0; k < particles.size(); ++k) {
       const core::Pose2& p = particles[k].pose;
       const double c = std::cos(p.theta), s = std::sin(p.theta);
-      // Cell coordinates of the robot and its rotation, scaled once per particle.
-      const double px = (p.x - origin_.x) * inv_res_, py = (p.y - origin_.y) * inv_res_;
+      // Cell coordinates of the robot and its rotation, scaled once per particle; with the
+      // table's border, cell (i, j) of the map is entry (i + 1, j + 1). An end point is
+      // scored by the cell that holds it.
+      const double px = (p.x - origin_.x) * inv_res_ + 1, py = (p.y - origin_.y) * inv_res_ + 1;
       const double cr = c * inv_res_, sr = s * inv_res_;
       double sum = 0;
       for (int m = 0; m < n; ++m) {
         const double gx = px + cr * ex[m] - sr * ey[m];
         const double gy = py + sr * ex[m] + cr * ey[m];
-        if (gx < 0 || gy < 0 || gx >= width_ || gy >= height_) {
+        // The border scores as outside too, so only points beyond it need the test.
+        if (gx < 0 || gy < 0 || gx >= width_ + 2 || gy >= height_ + 2) {
           sum += outside_;
           continue;
         }
-        const size_t cell =
-            static_cast<size_t>(static_cast<int>(gy)) * width_ + static_cast<int>(gx);
-        sum += table_[cell];
+        sum += table_[static_cast<size_t>(gy) * stride + static_cast<size_t>(gx)];
       }
       (*out)[k] = sum;
     }
@@ -66,7 +73,7 @@ class LikelihoodFieldModel : public SensorModel {
   int width_, height_;
   core::Vec2 origin_;
   double inv_res_;
-  std::vector<float> table_;
+  std::vector<float> table_;  // log p per cell, (width + 2) x (height + 2) with a border
   double outside_ = 0;
 };
 
