@@ -111,22 +111,24 @@ struct Search {
 
 PrecomputationGrid::PrecomputationGrid(const ProbabilityGrid& grid, int depth) {
   const int w = 1 << depth;
+  int i1, j1;
+  grid.KnownBounds(&i0_, &j0_, &i1, &j1);
+  const int known_width = i1 - i0_, known_height = j1 - j0_;
   pad_ = w - 1;
-  width_ = grid.width() + w - 1;
-  height_ = grid.height() + w - 1;
-  std::vector<uint8_t> base(static_cast<size_t>(grid.width()) * grid.height());
-  for (int j = 0; j < grid.height(); ++j)
-    for (int i = 0; i < grid.width(); ++i)
-      base[static_cast<size_t>(j) * grid.width() + i] =
-          grid.IsKnown(i, j) ? ToByte(grid.Probability(i, j)) : 0;
+  width_ = known_width + w - 1;
+  height_ = known_height + w - 1;
+  std::vector<uint8_t> base(static_cast<size_t>(known_width) * known_height);
+  for (int j = 0; j < known_height; ++j)
+    for (int i = 0; i < known_width; ++i)
+      base[static_cast<size_t>(j) * known_width + i] =
+          grid.IsKnown(i + i0_, j + j0_) ? ToByte(grid.Probability(i + i0_, j + j0_)) : 0;
   // Rows first, then columns: the max over a w × w box.
-  std::vector<uint8_t> rows(static_cast<size_t>(width_) * grid.height());
-  for (int j = 0; j < grid.height(); ++j)
-    WindowMax(&base[static_cast<size_t>(j) * grid.width()], grid.width(), w, 1,
+  std::vector<uint8_t> rows(static_cast<size_t>(width_) * known_height);
+  for (int j = 0; j < known_height; ++j)
+    WindowMax(&base[static_cast<size_t>(j) * known_width], known_width, w, 1,
               &rows[static_cast<size_t>(j) * width_], 1);
   cells_.assign(static_cast<size_t>(width_) * height_, 0);
-  for (int i = 0; i < width_; ++i)
-    WindowMax(&rows[i], grid.height(), w, width_, &cells_[i], width_);
+  for (int i = 0; i < width_; ++i) WindowMax(&rows[i], known_height, w, width_, &cells_[i], width_);
 }
 
 PrecomputationStack::PrecomputationStack(const ProbabilityGrid& grid, int max_depth) {

@@ -15,20 +15,22 @@ namespace autonav::slam {
 // The grid at one level of the branch-and-bound pyramid: cell (i, j) holds the maximum of the
 // base grid over the 2^depth × 2^depth cells [i, i + w) × [j, j + w), so a candidate's score here
 // bounds the score of every finer candidate it stands for. Values are probabilities in 0..255.
+// Only the box of known cells is stored: a grown submap is mostly empty capacity.
 class PrecomputationGrid {
  public:
   PrecomputationGrid(const ProbabilityGrid& grid, int depth);
 
-  int width() const { return width_; }  // of the base grid plus w − 1 cells of padding
+  int width() const { return width_; }  // of the known area plus w − 1 cells of padding
   // The value at base-grid cell (i, j); 0 outside.
   uint8_t at(int i, int j) const {
-    i += pad_, j += pad_;
+    i += pad_ - i0_, j += pad_ - j0_;
     if (i < 0 || j < 0 || i >= width_ || j >= height_) return 0;
     return cells_[static_cast<size_t>(j) * width_ + i];
   }
 
  private:
   int pad_;
+  int i0_ = 0, j0_ = 0;  // the known box's corner in base-grid cells
   int width_;
   int height_;
   std::vector<uint8_t> cells_;

@@ -26,7 +26,7 @@ struct LocalSlamOptions {
   // Fewer scans per submap than Cartographer's 90 and stronger odds: logs are often sparse (the
   // Radish logs have a scan per 0.7 m), and a submap must stay locally consistent and still have
   // walls that stand out after a few scans.
-  int scans_per_submap = 10;
+  int scans_per_submap = 15;
   double hit_probability = 0.75;
   double miss_probability = 0.4;
   CorrelativeOptions correlative;

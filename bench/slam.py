@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""an-slam's figures (the closing note of the SLAM issue, bench/results/slam.md): accuracy, loop
+closures, wall time and peak memory on every noisy Radish log of ../shared/data/carmen (each
+NAME-noisy-*.clf.gz beside its NAME-truth.csv), the raw odometry's accuracy for comparison, and
+the map of a simulated exploration of maps/environment-1.yaml against the true world.
+
+usage: bench/slam.py [OUT_DIR] [--data DIR] [--reps 3] [--sim-seeds 3]
+The binaries (an-slam, an-eval, an-render, an-sim) come from PATH. Wall times are medians over
+--reps runs (SLAM is deterministic, so the other figures are the same every run).
+"""
+import argparse, glob, gzip, json, os, shlex, statistics, subprocess, sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.dirname(here)
+
+
+def run(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode:
+        sys.exit("bench/slam.py: failed: " + " ".join(map(shlex.quote, cmd)) + "\n" + r.stderr)
+    return r
+
+
+def summary(line):
+    return {k: v for k, v in (kv.split("=", 1) for kv in line.split())}
+
+
+def timed(cmd):
+    """Wall seconds and peak resident MiB of one run (GNU time)."""
+    r = run(["/usr/bin/time", "-f", "%e %M", *cmd])
+    wall, kib = r.stderr.strip().splitlines()[-1].split()
+    return float(wall), int(kib) / 1024
+
+
+def odometry_csv(log, out):
+    """The odometry pose of every scan of a CARMEN log, as a trajectory CSV."""
+    rows = []
+    opener = gzip.open if log.endswith(".gz") else open
+    with opener(log, "rt") as f:
+        for line in f:
+            p = line.split()
+            if p and p[0] == "FLASER":
+                n = int(p[1])
+                rows.append((p[-3], p[2 + n + 3], p[2 + n + 4], p[2 + n + 5]))
+    with open(out, "w") as f:
+        f.write("t,x,y,theta\n")
+        for r in rows:
+            f.write(",".join(r) + "\n")
+    return rows
+
+
+def bench_log(log, truth, out, reps):
+    name = os.path.basename(log).split(".")[0]
+    yaml, traj, stats = (os.path.join(out, name + ext) for ext in (".yaml", ".csv", ".json"))
+    cmd = ["an-slam", log, "-o", yaml, "--trajectory", traj, "--stats", stats, "-q"]
+    runs = [timed(cmd) for _ in range(reps)]
+    st = json.load(open(stats))
+    ev = summary(run(["an-eval", "traj", traj, truth]).stdout)
+    odom = os.path.join(out, name + "-odometry.csv")
+    rows = odometry_csv(log, odom)
+    od = summary(run(["an-eval", "traj", odom, truth]).stdout)
+    times = sorted(float(r[0]) for r in rows)
+    run(["an-render", yaml, "--trajectory", traj, "-o", os.path.join(out, name + ".png"), "-q"])
+    ref = os.path.join(out, name + "-reference.yaml")
+    run(["an-slam", log, "--poses", truth, "-o", ref, "-q"])
+    run(["an-render", ref, "-o", os.path.join(out, name + "-reference.png"), "-q"])
+    return {"log": name, "cmd": " ".join(map(shlex.quote, cmd)), "scans": st["scans"],
+            "duration": times[-1] - times[0], "wall": statistics.median(w for w, _ in runs),
+            "mem": max(m for _, m in runs), "slam": ev, "odometry": od, "stats": st}
+
+
+def bench_sim(out, seed):
+    world = os.path.join(root, "maps", "environment-1.yaml")
+    log, truth = (os.path.join(out, f"sim-{seed}{ext}") for ext in (".clf", "-truth.csv"))
+    run(["an-sim", "explore", world, "--start", "1,1,0", "-o", log, "--truth", truth,
+         "--seed", str(seed), "-q"])
+    yaml, traj = os.path.join(out, f"sim-{seed}.yaml"), os.path.join(out, f"sim-{seed}.csv")
+    wall, mem = timed(["an-slam", log, "-o", yaml, "--trajectory", traj, "-q"])
+    ev = summary(run(["an-eval", "traj", traj, truth]).stdout)
+    mp = summary(run(["an-eval", "map", yaml, world, "--align", traj, truth]).stdout)
+    if seed == 1:
+        run(["an-render", yaml, "--trajectory", traj, "-o", os.path.join(out, "sim-1.png"), "-q"])
+    return {"seed": seed, "wall": wall, "mem": mem, "slam": ev, "map": mp}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("out", nargs="?", default="out/bench/slam")
+    ap.add_argument("--data", default=os.path.join(root, "..", "shared", "data", "carmen"))
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--sim-seeds", type=int, default=3)
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    logs = []
+    for log in sorted(glob.glob(os.path.join(a.data, "*-noisy-*.clf*"))):
+        truth = os.path.join(a.data, os.path.basename(log).split("-noisy-")[0] + "-truth.csv")
+        if os.path.exists(truth):
+            logs.append(bench_log(log, truth, a.out, a.reps))
+    sims = [bench_sim(a.out, s) for s in range(1, a.sim_seeds + 1)]
+    md = ["| log | scans | ATE RMSE (m) | ATE max (m) | RPE median / RMSE (m) | odometry ATE RMSE (m) "
+          "| odometry RPE median (m) | loop closures accepted / rejected / removed | wall (s) "
+          "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 12]
+    for r in logs:
+        s, o, st = r["slam"], r["odometry"], r["stats"]
+        md.append(f"| {r['log']} | {r['scans']} | {float(s['ate_rmse']):.4f} | "
+                  f"{float(s['ate_max']):.4f} | {float(s['rpe_trans_median']):.4f} / "
+                  f"{float(s['rpe_trans_rmse']):.4f} | {float(o['ate_rmse']):.3f} | "
+                  f"{float(o['rpe_trans_median']):.4f} | {st['loop_closures_accepted']} / "
+                  f"{st['loop_closures_rejected']} / {st['loop_closures_removed']} | "
+                  f"{r['wall']:.1f} | {r['duration']:.0f} | {r['duration'] / r['wall']:.0f} | "
+                  f"{r['mem']:.0f} |")
+    md += ["", "Simulated exploration of environment-1 (an-sim explore, 5 Hz, 181 beams, 8 m):", "",
+           "| seed | ATE RMSE (m) | RPE median (m) | map precision | recall | F1 (1 cell) | wall (s) "
+           "| peak memory (MiB) |", "|" + " --- |" * 8]
+    for r in sims:
+        s, m = r["slam"], r["map"]
+        md.append(f"| {r['seed']} | {float(s['ate_rmse']):.4f} | {float(s['rpe_trans_median']):.4f}"
+                  f" | {float(m['precision']):.3f} | {float(m['recall']):.3f} | "
+                  f"{float(m['f1']):.3f} | {r['wall']:.1f} | {r['mem']:.0f} |")
+    md += ["", "Commands: " + "; ".join(f"`{r['cmd']}`" for r in logs)]
+    open(os.path.join(a.out, "slam.md"), "w").write("\n".join(md) + "\n")
+    json.dump({"logs": logs, "sim": sims}, open(os.path.join(a.out, "slam.json"), "w"), indent=1)
+    print("\n".join(md))
+
+
+if __name__ == "__main__":
+    main()
