@@ -5,7 +5,9 @@
 set -euo pipefail
 out=${1:-out/bench}
 here=$(dirname "$0")
-mkdir -p "$out/environment-1" "$out/compare"
+mkdir -p "$out/environment-1" "$out/compare" "$out/slam"
+python3 "$here/slam.py" "$out/slam" --reps 3
+cat "$out/slam/slam.md"
 python3 "$here/smt_table.py" "$here/pairs-environment-1.txt" "$out/environment-1" --reps 3 --timeout 60
 cat "$out/environment-1/table.md"
 for world in environment-1 environment-2; do
