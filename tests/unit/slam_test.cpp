@@ -7,12 +7,14 @@
 #include <vector>
 
 #include "autonav/core/error.h"
+#include "autonav/io/scan_log.h"
 #include "autonav/slam/branch_and_bound_matcher.h"
 #include "autonav/slam/correlative_matcher.h"
 #include "autonav/slam/pose_graph_optimizer.h"
 #include "autonav/slam/probability_grid.h"
 #include "autonav/slam/range_inserter.h"
 #include "autonav/slam/scan_refiner.h"
+#include "autonav/slam/slam.h"
 #include "autonav/slam/slam_params.h"
 
 namespace autonav::slam {
@@ -272,6 +274,31 @@ TEST(PoseGraphOptimizer, HuberExposesAFalseLoopClosure) {
   edges.pop_back();
   OptimizePoseGraph(&robust, edges, 0, {1, 200, 1e-12});
   EXPECT_LT(worst_error(robust), 1e-4);
+}
+
+TEST(Slam, AnInjectedFalseLoopClosureIsRemovedAndTheMapKept) {
+  const std::string log = std::string(AUTONAV_TEST_DATA) + "/carmen/intel-head.log";
+  std::vector<core::LaserScan> scans = io::ReadScanLog(log).scans;
+  ASSERT_EQ(scans.size(), 12u);
+  Slam slam(SlamOptions{});
+  for (const core::LaserScan& scan : scans) slam.AddScan(scan);
+  slam.Finish();
+  PoseGraph& graph = slam.pose_graph();
+  const std::vector<PoseGraphNode> before = graph.nodes();
+  const int last = static_cast<int>(graph.nodes().size()) - 1;
+  ASSERT_GT(last, 5);
+  // The last node "seen" 2 m and 0.4 rad away from where it is in submap 0.
+  core::Pose2 truth = core::Between(graph.SubmapGlobal(0), graph.nodes()[last].global);
+  graph.AddConstraint(
+      {Constraint::Kind::kLoop, 0, last, core::Compose(truth, {2, -1, 0.4}), 0.9, false});
+  const long long removed = graph.counts().removed;
+  graph.Optimize(100, true);
+  EXPECT_EQ(graph.counts().removed, removed + 1);
+  // The graph's poses (not the refined trajectory) are where they were without it.
+  for (size_t k = 0; k < before.size(); ++k) {
+    EXPECT_NEAR(graph.nodes()[k].global.x, before[k].global.x, 0.01) << k;
+    EXPECT_NEAR(graph.nodes()[k].global.y, before[k].global.y, 0.01) << k;
+  }
 }
 
 TEST(SlamParams, RejectsUnknownNamesAndBadValues) {
