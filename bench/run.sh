@@ -14,3 +14,4 @@ for world in environment-1 environment-2; do
   python3 "$here/compare.py" "$here/pairs-$world.txt" "$out/compare/$world" --reps 3
   cat "$out/compare/$world/compare.md"
 done
+python3 "$here/localize.py" "$out/localize" -- --beams 180 --sigma-hit 0.05 --alpha 0.01,0.002,0.005,0.002

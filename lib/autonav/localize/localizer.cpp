@@ -61,19 +61,20 @@ void Localizer::Start(const core::LaserScan& scan) {
 double Localizer::Fit(const ScanBeams& beams) const {
   constexpr int kMinEchoes = 5;
   if (beams.echoes() < kMinEchoes) return -1;
-  const std::vector<Particle>& particles = filter_.particles();
-  const Particle& best =
-      *std::max_element(particles.begin(), particles.end(),
-                        [](const Particle& a, const Particle& b) { return a.weight < b.weight; });
-  int near = 0;
-  for (int m = 0; m < beams.echoes(); ++m) {
-    int i, j;
-    map_.WorldToCell(best.pose.Apply({beams.ex[m], beams.ey[m]}), &i, &j);
-    if (!map_.InBounds(i, j)) continue;
-    const double d = field_.At(i, j);
-    near += d < kFitDistance && d < field_.cap();
+  // The best over the particles, whatever the sensor model thinks of them.
+  int best = 0;
+  for (const Particle& p : filter_.particles()) {
+    int near = 0;
+    for (int m = 0; m < beams.echoes(); ++m) {
+      int i, j;
+      map_.WorldToCell(p.pose.Apply({beams.ex[m], beams.ey[m]}), &i, &j);
+      if (!map_.InBounds(i, j)) continue;
+      const double d = field_.At(i, j);
+      near += d < kFitDistance && d < field_.cap();
+    }
+    best = std::max(best, near);
   }
-  return static_cast<double>(near) / beams.echoes();
+  return static_cast<double>(best) / beams.echoes();
 }
 
 ScanResult Localizer::Process(const core::LaserScan& scan, std::vector<Particle>* cloud) {
@@ -132,8 +133,8 @@ LocalizeResult Localize(const LocalizeOptions& options, const grid::Map& map,
             log.source(), m.line,
             "the first scan does not fit the map near the start: " + FormatFixed(100 * r.fit, 0) +
                 "% of its echoes end within " + FormatFixed(Localizer::kFitDistance, 1) +
-                " m of an occupied cell at the best " +
-                "particle (wrong map, or --initial far off?)");
+                " m of an occupied cell at the particle " +
+                "that fits best (wrong map, or --initial far off?)");
       }
     }
     if (want) hooks.cloud(m.laser.t, cloud);

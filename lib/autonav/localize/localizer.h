@@ -27,9 +27,9 @@ struct ScanResult {
   core::PoseCovariance covariance;
   size_t particles = 0;
   int clusters = 0;
-  double fit = -1;  // first scan, --initial only: the share of its echoes that end within
-                    // kFitDistance of an occupied cell at the best particle (-1: too few
-                    // echoes to tell, or --global, where the best particle may be anywhere)
+  double fit = -1;  // first scan, --initial only: the largest share, over the particles, of
+                    // its echoes that end within kFitDistance of an occupied cell (-1: too few
+                    // echoes to tell, or --global, where the particles may be anywhere)
 };
 
 // Tracks the robot on a known map scan by scan (amcl as a library): the first scan starts the
@@ -97,7 +97,7 @@ struct LocalizeHooks {
 // core::InputError when the log has no such scan (or no more than --skip), and, with an initial
 // pose, when the first scan fits the map nowhere near it (a map that is not the log's, or an
 // --initial pose far off): fewer than kMinFit of its echoes end near an occupied cell at the
-// best particle.
+// particle that fits best.
 LocalizeResult Localize(const LocalizeOptions& options, const grid::Map& map,
                         const std::string& map_name, io::CarmenLogReader& log,
                         const LocalizeHooks& hooks = {});

@@ -18,7 +18,7 @@ namespace {
 constexpr int kShift = 4;  // sub-pixel bits of every OpenCV drawing call
 constexpr double kOne = 1 << kShift;
 const Color kFree{255, 255, 255}, kOccupied{0, 0, 0}, kUnknown{190, 190, 190};
-const Color kObstacle{255, 140, 0}, kInflated{255, 200, 140}, kTrajectory{90, 90, 90};
+const Color kObstacle{255, 140, 0}, kInflated{255, 200, 140};
 const Color kGoal{0, 170, 60}, kBackground{240, 240, 240};
 
 // World metres to pixels of the map part of the image (y up in the world, down in the image).
@@ -93,6 +93,34 @@ void DrawPlan(cv::Mat* img, const Projection& p, const PlanLayer& layer, const S
   }
 }
 
+// Purple from light (no weight) to dark (the cloud's heaviest particle).
+Color ParticleColor(double share) {
+  auto mix = [share](int light, int dark) {
+    return static_cast<uint8_t>(std::lround(light + share * (dark - light)));
+  };
+  return {mix(215, 110), mix(185, 20), mix(235, 150)};
+}
+
+void DrawParticles(cv::Mat* img, const Projection& p, const ParticleLayer& cloud,
+                   const Style& style) {
+  const size_t n = std::min(cloud.poses.size(), cloud.weights.size());
+  double heaviest = 0;
+  for (size_t k = 0; k < n; ++k) heaviest = std::max(heaviest, cloud.weights[k]);
+  std::vector<size_t> order(n);
+  for (size_t k = 0; k < n; ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return cloud.weights[a] < cloud.weights[b]; });
+  const int radius = std::max(1, style.dot_radius / 2);
+  const double tick = 3.0 * radius / p.ppm();  // metres
+  for (size_t k : order) {
+    const core::Pose2& q = cloud.poses[k];
+    const cv::Scalar c = Bgr(ParticleColor(heaviest > 0 ? cloud.weights[k] / heaviest : 1));
+    const core::Vec2 tip{q.x + tick * std::cos(q.theta), q.y + tick * std::sin(q.theta)};
+    cv::line(*img, p.Fixed({q.x, q.y}), p.Fixed(tip), c, 1, cv::LINE_AA, kShift);
+    cv::circle(*img, p.Fixed({q.x, q.y}), radius * kOne, c, cv::FILLED, cv::LINE_AA, kShift);
+  }
+}
+
 // Start: a black ring (the robot's disc when --inflate is given) around a dot; goal: a green
 // box. Drawn once per distinct point, above every plan.
 void DrawEnds(cv::Mat* img, const Projection& p, const std::vector<PlanLayer>& plans,
@@ -157,10 +185,14 @@ std::vector<uint8_t> RenderPng(const Scene& scene, const RenderOptions& options)
     for (const core::Rect& r : scene.obstacles->rects)
       Outline(&img, proj, r, kObstacle, style.obstacle_width);
   }
-  if (scene.trajectory != nullptr) {
+  std::vector<TrajectoryLayer> trajectories;
+  if (scene.trajectory != nullptr) trajectories.push_back({*scene.trajectory});
+  trajectories.insert(trajectories.end(), scene.trajectories.begin(), scene.trajectories.end());
+  for (const ParticleLayer& cloud : scene.particles) DrawParticles(&img, proj, cloud, style);
+  for (const TrajectoryLayer& t : trajectories) {
     std::vector<core::Vec2> pts;
-    for (const core::TimedPose& q : scene.trajectory->poses) pts.push_back({q.x, q.y});
-    Polyline(&img, proj, pts, kTrajectory, 1);
+    for (const core::TimedPose& q : t.trajectory.poses) pts.push_back({q.x, q.y});
+    Polyline(&img, proj, pts, t.color, t.width);
   }
   for (const PlanLayer& layer : scene.plans) DrawPlan(&img, proj, layer, style);
   DrawEnds(&img, proj, scene.plans, style, options.inflate);
@@ -171,8 +203,16 @@ std::vector<uint8_t> RenderPng(const Scene& scene, const RenderOptions& options)
     legend.push_back({LegendEntry::kPlan, ParseColor(layer.color, "--plan"),
                       layer.label + " (" + std::to_string(layer.plan.points.size()) + " pts)"});
   }
-  if (scene.trajectory != nullptr)
-    legend.push_back({LegendEntry::kLine, kTrajectory, "trajectory"});
+  for (const TrajectoryLayer& t : trajectories)
+    legend.push_back({LegendEntry::kLine, t.color, t.label});
+  if (!scene.particles.empty()) {
+    size_t count = 0;
+    for (const ParticleLayer& cloud : scene.particles) count += cloud.poses.size();
+    legend.push_back({LegendEntry::kBox, ParticleColor(1),
+                      std::to_string(count) + " particles in " +
+                          std::to_string(scene.particles.size()) +
+                          (scene.particles.size() == 1 ? " cloud" : " clouds")});
+  }
   if (scene.obstacles != nullptr) {
     legend.push_back({LegendEntry::kBox, kObstacle,
                       std::to_string(scene.obstacles->rects.size()) + " obstacles"});

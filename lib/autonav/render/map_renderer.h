@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "autonav/core/obstacles.h"
+#include "autonav/core/pose2.h"
 #include "autonav/core/trajectory.h"
 #include "autonav/grid/map.h"
 #include "autonav/render/palette.h"
@@ -35,20 +36,39 @@ struct PlanLayer {
   std::string label;
 };
 
-// Everything a picture shows; the pointers may be null.
+// One trajectory to draw: a polyline in `color`, `width` pixels wide, with `label` in the legend.
+struct TrajectoryLayer {
+  core::Trajectory trajectory;
+  Color color{90, 90, 90};
+  int width = 1;
+  std::string label = "trajectory";
+};
+
+// One particle cloud: each particle a dot with a short tick along its heading, darker the
+// heavier it is (relative to the heaviest of its cloud); lighter ones are drawn first.
+struct ParticleLayer {
+  std::vector<core::Pose2> poses;
+  std::vector<double> weights;  // one per pose
+};
+
+// Everything a picture shows; the pointers may be null. `trajectory` is the single grey
+// trajectory of old, drawn as the first of `trajectories`.
 struct Scene {
   const grid::Map* map = nullptr;
   const core::Obstacles* obstacles = nullptr;
   std::vector<PlanLayer> plans;
   const core::Trajectory* trajectory = nullptr;
+  std::vector<TrajectoryLayer> trajectories;
+  std::vector<ParticleLayer> particles;
 };
 
 // Draws the map (white free, black occupied, grey unknown; y up, so the top row is the largest
 // y), scaled up by whole pixels per cell, then the obstacle rectangles as orange outlines (their
-// inflation lighter and thinner), the trajectory as a thin grey polyline, the plans as coloured
-// polylines with way-point dots, a start circle at each plan's first point and a green goal box
-// at its last. A footer below the map holds a scale bar, the legend and the map's size. The
-// same scene and options always give the same image; returns it encoded as PNG.
+// inflation lighter and thinner), the particle clouds in purple, the trajectories as polylines
+// (thin grey by default), the plans as coloured polylines with way-point dots, a start circle at
+// each plan's first point and a green goal box at its last. A footer below the map holds a scale
+// bar, the legend and the map's size. The same scene and options always give the same image;
+// returns it encoded as PNG.
 std::vector<uint8_t> RenderPng(const Scene& scene, const RenderOptions& options);
 
 }  // namespace autonav::render
