@@ -29,7 +29,7 @@ struct PoseGraphOptions {
   // The dense pass at the end: once the graph is consistent, every node is matched against every
   // nearby finished submap in a small window, which needs a lower score to be safe and averages
   // out the error of single matches.
-  BranchAndBoundOptions dense_search{0.3, 0.0873, 0.004, 4};
+  BranchAndBoundOptions dense_search{1.0, 0.1745, 0.004, 5};
   double dense_min_score = 0.5;
   double outlier_threshold = 8;  // whitened error that marks a loop closure wrong
 };

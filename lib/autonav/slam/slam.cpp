@@ -42,7 +42,8 @@ void Slam::Finish() {
   local_->Finish();
   graph_->SubmapsFinished(local_->submaps().just_finished());
   graph_->Optimize(options_.final_iterations, true);
-  if (options_.dense_pass != 0) {
+  // Each dense round finds closures the last one could not reach, now that the graph fits better.
+  for (int round = 0; round < options_.dense_pass; ++round) {
     graph_->DenseSearch();
     graph_->Optimize(options_.final_iterations, true);
   }

@@ -26,7 +26,7 @@ struct SlamOptions {
   LocalSlamOptions local;
   PoseGraphOptions global;
   int final_iterations = 200;
-  int dense_pass = 1;  // 1: the dense pass of PoseGraphOptions::dense_search at the end
+  int dense_pass = 2;  // rounds of the dense pass of PoseGraphOptions::dense_search at the end
   MapRefinementOptions refinement;
   MapOptions map;
 };
