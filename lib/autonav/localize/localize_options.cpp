@@ -54,6 +54,11 @@ void LocalizeOptions::Validate() const {
   Require(start.skip >= 0, "--skip", "must be >= 0");
 }
 
+namespace {
+void RegisterFilterFlags(CLI::App* app, FilterOptions* filter, std::string* alpha);
+void RegisterSensorFlags(CLI::App* app, SensorOptions* sensor);
+}  // namespace
+
 void LocalizeFlags::Register(CLI::App* app, LocalizeOptions* o) {
   options_ = o;
   // A flag given twice takes its last value, so scripts can override a preset.
@@ -66,19 +71,25 @@ void LocalizeFlags::Register(CLI::App* app, LocalizeOptions* o) {
   app->add_option("--skip", o->start.skip, "Pass over the first N scans of the log")
       ->capture_default_str();
   app->add_option("--seed", o->seed, "Random seed")->capture_default_str();
-  FilterOptions& f = o->filter;
+  RegisterFilterFlags(app, &o->filter, &alpha_);
+  RegisterSensorFlags(app, &o->sensor);
+}
+
+namespace {
+
+void RegisterFilterFlags(CLI::App* app, FilterOptions* filter, std::string* alpha) {
+  FilterOptions& f = *filter;
   app->add_option("--min-particles", f.min_particles, "KLD-sampling: fewest particles")
       ->capture_default_str();
   app->add_option("--max-particles", f.max_particles,
-                  "KLD-sampling: most particles (also the count of the first cloud)")
+                  "KLD-sampling: most particles (and the count of a --global start)")
       ->capture_default_str();
   app->add_option("--kld-err", f.kld_err, "KLD-sampling: bound on the belief's error")
       ->capture_default_str();
   app->add_option("--kld-z", f.kld_z, "KLD-sampling: standard normal quantile of 1 - delta")
       ->capture_default_str();
-  app->add_option("--bin-xy", f.bin_xy, "KLD and cluster bin size, m")->capture_default_str();
-  app->add_option("--bin-theta", f.bin_theta, "KLD and cluster bin size, rad")
-      ->capture_default_str();
+  app->add_option("--bin-xy", f.bin_xy, "KLD-sampling bin size, m")->capture_default_str();
+  app->add_option("--bin-theta", f.bin_theta, "KLD-sampling bin size, rad")->capture_default_str();
   app->add_option("--update-min-d", f.update_min_d, "Update after this translation, m")
       ->capture_default_str();
   app->add_option("--update-min-a", f.update_min_a, "Update after this rotation, rad")
@@ -103,9 +114,12 @@ void LocalizeFlags::Register(CLI::App* app, LocalizeOptions* o) {
   app->add_option("--free-clearance", f.free_clearance,
                   "Random particles only where this much free space surrounds them, m")
       ->capture_default_str();
-  app->add_option("--alpha", alpha_, "Odometry noise A1,A2,A3,A4 (variances, amcl's odom_alpha)")
+  app->add_option("--alpha", *alpha, "Odometry noise A1,A2,A3,A4 (variances, amcl's odom_alpha)")
       ->capture_default_str();
-  SensorOptions& s = o->sensor;
+}
+
+void RegisterSensorFlags(CLI::App* app, SensorOptions* sensor) {
+  SensorOptions& s = *sensor;
   app->add_option("--laser-model", s.model, "likelihood-field or beam")->capture_default_str();
   app->add_option("--beams", s.beams, "Beams used per scan (evenly spaced)")->capture_default_str();
   app->add_option("--z-hit", s.z_hit, "Weight of the hit component")->capture_default_str();
@@ -125,6 +139,8 @@ void LocalizeFlags::Register(CLI::App* app, LocalizeOptions* o) {
                   "Readings at or beyond this mean no echo, m (0: the log's maximum range)")
       ->capture_default_str();
 }
+
+}  // namespace
 
 void LocalizeFlags::Finish() {
   LocalizeOptions& o = *options_;

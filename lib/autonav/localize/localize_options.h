@@ -43,13 +43,15 @@ struct SensorOptions {
   double range_max = 0.0;     // 0: the scan's own maximum range; readings at or beyond: no echo
 };
 
-// The particle filter: KLD-sampling (Fox 2003) keeps between min and max particles, enough that
-// the error of the sample-based belief, binned into bin_xy x bin_xy x bin_theta cells, stays
-// below kld_err with probability given by the standard normal quantile kld_z. Resampling is
-// low-variance and happens when the effective sample size falls below resample_threshold * N.
-// The filter updates only after the odometry moved update_min_d metres or update_min_a radians.
-// Random particles are injected at resampling with probability max(0, 1 - w_fast / w_slow), the
-// two running averages of the measurement likelihood (Augmented MCL; 0 disables).
+// The particle filter (see ParticleFilter): KLD-sampling (Fox 2003) keeps between min and max
+// particles, enough that the error of the sample-based belief, binned into bin_xy x bin_xy x
+// bin_theta cells, stays below kld_err with probability given by the standard normal quantile
+// kld_z. Resampling is low-variance and happens when the effective sample size falls below
+// resample_threshold * N. The filter updates only after the odometry moved update_min_d metres
+// or update_min_a radians. A scan's likelihood is tempered when it would leave fewer than
+// min_ess of the effective particles. Recovery (Augmented MCL): random particles, a share
+// max(0, 1 - w_fast / (recovery_ratio w_slow)) of the draws, over the free space with
+// free_clearance around them, holding kidnap_prior of the weight (alpha_slow 0 disables it).
 struct FilterOptions {
   int min_particles = 100;
   int max_particles = 50000;

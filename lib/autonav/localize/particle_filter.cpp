@@ -112,63 +112,70 @@ CorrectionInfo ParticleFilter::Correct(const SensorModel& model, const ScanBeams
     return info;
   }
   model.LogLikelihood(beams, particles_, &log_likelihood_);
-  // The recovery's average over the particles that carry the belief (not last resampling's
-  // random ones, which would keep the average low and the injection going after a recovery).
-  const bool all_injected =
-      std::all_of(injected_.begin(), injected_.end(), [](uint8_t v) { return v; });
-  double prior = 0, avg = 0, log_max = -INFINITY;
-  for (size_t k = 0; k < particles_.size(); ++k) {
-    const double l = log_likelihood_[k];
-    log_max = std::max(log_max, std::log(particles_[k].weight) + l);
-    if (!all_injected && injected_[k]) continue;
-    prior += particles_[k].weight;
-    avg += particles_[k].weight * std::exp(l / info.beams);
-  }
-  info.mean_beam_likelihood = avg / prior;
-  const double log_avg = std::log(std::max(info.mean_beam_likelihood, 1e-300));
-  // Running averages that start from no history: the sums S += alpha (w - S) from S = 0, read
-  // as S / (1 - (1 - alpha)^t) (bias-corrected, so early on they are plain means of all
-  // corrections, not stuck at the first one's value as amcl's are).
-  const double as = options_.alpha_slow, af = options_.alpha_fast;
-  if (as <= 0 || af <= 0) {
-    // Recovery off.
-  } else if (!averages_set_) {
-    log_w_slow_ = std::log(as) + log_avg;
-    log_w_fast_ = std::log(af) + log_avg;
-    corrections_ = 1;
-    averages_set_ = true;
-  } else {
-    log_w_slow_ = LogAdd(std::log1p(-as) + log_w_slow_, std::log(as) + log_avg);
-    log_w_fast_ = LogAdd(std::log1p(-af) + log_w_fast_, std::log(af) + log_avg);
-    ++corrections_;
-  }
+  info.mean_beam_likelihood = MeanBeamLikelihood(info.beams);
+  UpdateAverages(info.mean_beam_likelihood);
   info.beta = Temper();
-  double total = 0;
-  log_max = -INFINITY;
-  for (size_t k = 0; k < particles_.size(); ++k) {
-    log_likelihood_[k] = std::log(particles_[k].weight) + info.beta * log_likelihood_[k];
-    log_max = std::max(log_max, log_likelihood_[k]);
-  }
-  for (size_t k = 0; k < particles_.size(); ++k) {
-    Particle& p = particles_[k];
-    p.weight = std::exp(log_likelihood_[k] - log_max);
-    total += p.weight;
-  }
-  for (Particle& p : particles_) p.weight /= total;
+  Reweight(info.beta);
   info.ess = EffectiveSampleSize();
   // Resample when the weights degenerated; also when the sample is larger than KLD-sampling
   // needs for the bins it spans: otherwise a well-spread cloud whose weights stay even (a
-  // converged global localization) would never shrink.
+  // converged global localization) would never shrink. And when the recovery asks for random
+  // particles, which only a resampling adds: after a kidnapping every particle may be equally
+  // wrong, the weights stay even and the effective sample size high.
   const size_t n = particles_.size();
   const auto bound = static_cast<size_t>(
       std::max(KldBound(bins_.CountBins(particles_), options_.kld_err, options_.kld_z),
                static_cast<long long>(options_.min_particles)));
-  // And when the recovery asks for random particles, which only a resampling adds: after a
-  // kidnapping every particle may be equally wrong, the weights stay even and the effective
-  // sample size high.
   resample_pending_ =
       info.ess < options_.resample_threshold * n || n > bound || InjectionProbability() > 0;
   return info;
+}
+
+double ParticleFilter::MeanBeamLikelihood(int beams) const {
+  // Over the particles that carry the belief, not last resampling's random ones (they would keep
+  // the average low and the injection going after a recovery), weighted by their prior weight.
+  const bool all_injected =
+      std::all_of(injected_.begin(), injected_.end(), [](uint8_t v) { return v; });
+  double prior = 0, sum = 0;
+  for (size_t k = 0; k < particles_.size(); ++k) {
+    if (!all_injected && injected_[k]) continue;
+    prior += particles_[k].weight;
+    sum += particles_[k].weight * std::exp(log_likelihood_[k] / beams);
+  }
+  return prior > 0 ? sum / prior : 0.0;
+}
+
+void ParticleFilter::UpdateAverages(double mean_beam_likelihood) {
+  // Running averages that start from no history: the sums S += alpha (w - S) from S = 0, read
+  // as S / (1 - (1 - alpha)^t) (bias-corrected, so early on they are plain means of all
+  // corrections, not stuck at the first one's value as amcl's are). Kept as logarithms.
+  const double as = options_.alpha_slow, af = options_.alpha_fast;
+  if (as <= 0 || af <= 0) return;  // recovery off
+  const double log_w = std::log(std::max(mean_beam_likelihood, 1e-300));
+  if (!averages_set_) {
+    log_w_slow_ = std::log(as) + log_w;
+    log_w_fast_ = std::log(af) + log_w;
+    corrections_ = 1;
+    averages_set_ = true;
+    return;
+  }
+  log_w_slow_ = LogAdd(std::log1p(-as) + log_w_slow_, std::log(as) + log_w);
+  log_w_fast_ = LogAdd(std::log1p(-af) + log_w_fast_, std::log(af) + log_w);
+  ++corrections_;
+}
+
+void ParticleFilter::Reweight(double beta) {
+  double log_max = -INFINITY;
+  for (size_t k = 0; k < particles_.size(); ++k) {
+    log_likelihood_[k] = std::log(particles_[k].weight) + beta * log_likelihood_[k];
+    log_max = std::max(log_max, log_likelihood_[k]);
+  }
+  double total = 0;
+  for (size_t k = 0; k < particles_.size(); ++k) {
+    particles_[k].weight = std::exp(log_likelihood_[k] - log_max);
+    total += particles_[k].weight;
+  }
+  for (Particle& p : particles_) p.weight /= total;
 }
 
 double ParticleFilter::TemperedEss(double beta) const {
@@ -241,32 +248,35 @@ long long ParticleFilter::Resample(const MotionStep& step) {
     if (need <= n) break;
     n = need;
   }
-  // Random particles come on top of the belief's sample, n p / (1 - p) of them (at most
-  // max_particles in all), so that the draws are the mixture (1 - p) belief + p uniform and a
-  // strong recovery searches with many particles without thinning the belief.
-  const double p_random = std::min(InjectionProbability(), kMaxInjection);
-  long long injected = 0;
-  injected_.assign(drawn_.size(), 0);
-  if (p_random > 0 && !free_.empty()) {
-    const size_t n = drawn_.size();
-    const auto wanted = static_cast<size_t>(std::lround(n * p_random / (1 - p_random)));
-    const size_t extra = std::min(wanted, hi > n ? hi - n : 0);
-    // The prior that the robot was kidnapped is only kidnap_prior: importance weights put that
-    // share, not p, on the random particles, so one must explain the scans far better than the
-    // belief does before it takes over (in a building of look-alike corridors it otherwise
-    // often would).
-    const double eps = options_.kidnap_prior;
-    const double q = static_cast<double>(extra) / (n + extra);  // the mixture's actual share
-    const double weight = extra > 0 ? (eps / q) * (1 - q) / (1 - eps) / n : 0;
-    for (size_t k = 0; k < extra; ++k) drawn_.push_back({free_.Sample(rng_), weight});
-    injected_.resize(drawn_.size(), 1);
-    injected = static_cast<long long>(extra);
-    double total = 0;
-    for (const Particle& p : drawn_) total += p.weight;
-    for (Particle& p : drawn_) p.weight /= total;
-  }
+  const long long injected = AddRandomParticles(hi);
   particles_.swap(drawn_);
   return injected;
+}
+
+long long ParticleFilter::AddRandomParticles(size_t most) {
+  // Random particles come on top of the belief's sample, n p / (1 - p) of them (at most `most`
+  // in all), so that the draws are the mixture (1 - p) belief + p uniform and a strong recovery
+  // searches with many particles without thinning the belief.
+  const double p_random = std::min(InjectionProbability(), kMaxInjection);
+  const size_t n = drawn_.size();
+  injected_.assign(n, 0);
+  if (p_random <= 0 || free_.empty()) return 0;
+  const auto wanted = static_cast<size_t>(std::lround(n * p_random / (1 - p_random)));
+  const size_t extra = std::min(wanted, most > n ? most - n : 0);
+  if (extra == 0) return 0;
+  // The prior that the robot was kidnapped is only kidnap_prior: importance weights put that
+  // share, not p, on the random particles, so one must explain the scans far better than the
+  // belief does before it takes over (in a building of look-alike corridors it otherwise often
+  // would).
+  const double eps = options_.kidnap_prior;
+  const double q = static_cast<double>(extra) / (n + extra);  // the mixture's actual share
+  const double weight = (eps / q) * (1 - q) / (1 - eps) / n;
+  for (size_t k = 0; k < extra; ++k) drawn_.push_back({free_.Sample(rng_), weight});
+  injected_.resize(drawn_.size(), 1);
+  double total = 0;
+  for (const Particle& p : drawn_) total += p.weight;
+  for (Particle& p : drawn_) p.weight /= total;
+  return static_cast<long long>(extra);
 }
 
 }  // namespace autonav::localize

@@ -39,14 +39,16 @@ struct CorrectionInfo {
   double beta = 1;  // the exponent the likelihood was tempered with (1: not tempered)
 };
 
-// Monte Carlo localization with KLD-sampling (Fox 2003): a correction weighs the particles by a
-// sensor model and normalizes the weights; when the effective sample size then falls below
-// resample_threshold * N, the next prediction resamples: low-variance resampling draws from the
-// weighted set, every draw is moved by the motion model, and the sample grows until it holds
-// the KLD bound for the bins that the *moved* particles fill (so the count follows the spread of
-// the predicted belief, as in Fox's algorithm, not that of the collapsed resampled set). Then
-// each particle is replaced by a random one with Augmented MCL's probability. Without
-// resampling, weights carry over.
+// Monte Carlo localization with KLD-sampling (Fox 2003). A correction weighs the particles by a
+// sensor model, tempered when one scan would leave too few effective particles (min_ess), and
+// normalizes the weights. When the effective sample size then falls below resample_threshold * N
+// (or the sample is larger than KLD-sampling needs, or the recovery wants random particles), the
+// next prediction resamples: low-variance resampling draws from the weighted set, every draw is
+// moved by the motion model, and the sample grows until it holds the KLD bound for the bins
+// that the *moved* particles fill (so the count follows the spread of the predicted belief, as
+// in Fox's algorithm, not that of the collapsed resampled set). Augmented MCL's random
+// particles are then added on top (see AddRandomParticles). Without resampling, weights carry
+// over.
 class ParticleFilter {
  public:
   ParticleFilter(const FilterOptions& filter, const MotionOptions& motion, const grid::Map& map,
@@ -82,6 +84,14 @@ class ParticleFilter {
   // Low-variance draws of n particles from the weighted set into drawn_, each moved by `step`.
   void DrawMoved(size_t n, const MotionStep& step);
   long long Resample(const MotionStep& step);
+  // After drawing: random particles with the recovery's probability p, n p / (1 - p) of them
+  // (at most `most` particles in all), weighted so that they hold kidnap_prior of the mass.
+  long long AddRandomParticles(size_t most);
+  // The recovery's w_avg for this correction (log_likelihood_ holds the scan's).
+  double MeanBeamLikelihood(int beams) const;
+  void UpdateAverages(double mean_beam_likelihood);
+  // weight *= likelihood^beta, normalized (log_likelihood_ is overwritten).
+  void Reweight(double beta);
   // The effective sample size of the weights times likelihood^beta.
   double TemperedEss(double beta) const;
   // The exponent beta in (0, 1] for this correction: 1 unless the likelihood would shrink the
