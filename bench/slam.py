@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """an-slam's figures (the closing note of the SLAM issue, bench/results/slam.md): accuracy, loop
-closures, wall time and peak memory on every noisy Radish log of ../shared/data/carmen (each
+closures, CPU time and peak memory on every noisy Radish log of ../shared/data/carmen (each
 NAME-noisy-*.clf.gz beside its NAME-truth.csv), the raw odometry's accuracy for comparison, and
 the map of a simulated exploration of maps/environment-1.yaml against the true world.
 
 usage: bench/slam.py [OUT_DIR] [--data DIR] [--reps 3] [--sim-seeds 3]
 The binaries (an-slam, an-eval, an-render, an-sim) come from PATH. Wall times are medians over
---reps runs (SLAM is deterministic, so the other figures are the same every run).
+--reps runs; times are CPU seconds, user + system (SLAM is deterministic, so the other figures are the same every run).
 """
 import argparse, glob, gzip, json, os, shlex, statistics, subprocess, sys
 
@@ -27,10 +27,11 @@ def summary(line):
 
 
 def timed(cmd):
-    """Wall seconds and peak resident MiB of one run (GNU time)."""
-    r = run(["/usr/bin/time", "-f", "%e %M", *cmd])
-    wall, kib = r.stderr.strip().splitlines()[-1].split()
-    return float(wall), int(kib) / 1024
+    """CPU seconds (user + system: the one-core cost, unlike wall time on a shared machine) and
+    peak resident MiB of one run (GNU time)."""
+    r = run(["/usr/bin/time", "-f", "%U %S %M", *cmd])
+    user, system, kib = r.stderr.strip().splitlines()[-1].split()
+    return float(user) + float(system), int(kib) / 1024
 
 
 def odometry_csv(log, out):
@@ -99,7 +100,7 @@ def main():
             logs.append(bench_log(log, truth, a.out, a.reps))
     sims = [bench_sim(a.out, s) for s in range(1, a.sim_seeds + 1)]
     md = ["| log | scans | ATE RMSE (m) | ATE max (m) | RPE median / RMSE (m) | odometry ATE RMSE (m) "
-          "| odometry RPE median (m) | loop closures accepted / rejected / removed | wall (s) "
+          "| odometry RPE median (m) | loop closures accepted / rejected / removed | CPU (s) "
           "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 12]
     for r in logs:
         s, o, st = r["slam"], r["odometry"], r["stats"]
@@ -111,7 +112,7 @@ def main():
                   f"{r['wall']:.1f} | {r['duration']:.0f} | {r['duration'] / r['wall']:.0f} | "
                   f"{r['mem']:.0f} |")
     md += ["", "Simulated exploration of environment-1 (an-sim explore, 5 Hz, 181 beams, 8 m):", "",
-           "| seed | ATE RMSE (m) | RPE median (m) | map precision | recall | F1 (1 cell) | wall (s) "
+           "| seed | ATE RMSE (m) | RPE median (m) | map precision | recall | F1 (1 cell) | CPU (s) "
            "| peak memory (MiB) |", "|" + " --- |" * 8]
     for r in sims:
         s, m = r["slam"], r["map"]
