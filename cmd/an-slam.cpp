@@ -13,7 +13,6 @@
 #include "autonav/io/map_io.h"
 #include "autonav/io/scan_log.h"
 #include "autonav/io/trajectory_csv.h"
-#include "autonav/slam/known_poses.h"
 #include "autonav/slam/run.h"
 #include "autonav/slam/slam_params.h"
 
@@ -90,18 +89,10 @@ int main(int argc, char** argv) {
     std::vector<autonav::core::LaserScan> scans = ReadLogs(tool, f);
     autonav::slam::SlamResult result;
     if (!f.poses.empty()) {
-      autonav::core::Trajectory known = autonav::io::ReadTrajectoryFile(f.poses);
-      auto posed = autonav::slam::PairWithKnownPoses(scans, known, f.max_dt, options);
-      if (posed.poses.empty())
-        throw autonav::core::InputError(f.poses, 0, "no pose within --max-dt of any scan");
-      if (posed.unmatched > 0)
-        tool.Warn(std::to_string(posed.unmatched) + " scans have no pose in " + f.poses);
-      result.map = autonav::slam::BuildMap(posed.data, posed.poses, options.map);
-      result.stats.Set("scans", static_cast<long long>(posed.poses.size()));
-      result.stats.Set("scans_unmatched", posed.unmatched);
-      for (size_t k = 0; k < posed.poses.size(); ++k)
-        result.trajectory.poses.push_back(
-            {posed.times[k], posed.poses[k].x, posed.poses[k].y, posed.poses[k].theta});
+      result = autonav::slam::MapWithKnownPoses(scans, autonav::io::ReadTrajectoryFile(f.poses),
+                                                f.poses, f.max_dt, options);
+      if (result.unmatched_scans > 0)
+        tool.Warn(std::to_string(result.unmatched_scans) + " scans have no pose in " + f.poses);
     } else {
       const bool show = !tool.quiet() && isatty(STDERR_FILENO);
       result = autonav::slam::RunSlam(scans, options, [&](size_t done, size_t total) {

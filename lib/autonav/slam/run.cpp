@@ -3,6 +3,9 @@
 
 #include <chrono>
 
+#include "autonav/core/error.h"
+#include "autonav/slam/known_poses.h"
+
 namespace autonav::slam {
 
 void AppendRun(std::vector<core::LaserScan>* scans, std::vector<core::LaserScan> more) {
@@ -18,6 +21,21 @@ void AppendRun(std::vector<core::LaserScan>* scans, std::vector<core::LaserScan>
   for (core::LaserScan& s : more) scans->push_back(std::move(s));
 }
 
+SlamResult MapWithKnownPoses(const std::vector<core::LaserScan>& scans,
+                             const core::Trajectory& known, const std::string& known_source,
+                             double max_dt, const SlamOptions& options) {
+  PosedScans posed = PairWithKnownPoses(scans, known, max_dt, options);
+  if (posed.poses.empty())
+    throw core::InputError(known_source, 0, "no pose within --max-dt of any scan");
+  SlamResult result{BuildMap(posed.data, posed.poses, options.map), {}, {}, posed.unmatched};
+  for (size_t k = 0; k < posed.poses.size(); ++k)
+    result.trajectory.poses.push_back(
+        {posed.times[k], posed.poses[k].x, posed.poses[k].y, posed.poses[k].theta});
+  result.stats.Set("scans", static_cast<long long>(posed.poses.size()));
+  result.stats.Set("scans_unmatched", posed.unmatched);
+  return result;
+}
+
 SlamResult RunSlam(const std::vector<core::LaserScan>& scans, const SlamOptions& options,
                    const std::function<void(size_t, size_t)>& progress) {
   auto start = std::chrono::steady_clock::now();
@@ -28,7 +46,7 @@ SlamResult RunSlam(const std::vector<core::LaserScan>& scans, const SlamOptions&
   }
   slam.Finish();
   auto mapped = std::chrono::steady_clock::now();
-  SlamResult result{slam.BuildMap(), slam.Trajectory(), {}};
+  SlamResult result{slam.BuildMap(), slam.Trajectory(), {}, 0};
   slam.FillStats(&result.stats);
   auto end = std::chrono::steady_clock::now();
   result.stats.Set("seconds_map", std::chrono::duration<double>(end - mapped).count());

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "autonav/core/laser_scan.h"
@@ -21,7 +22,15 @@ struct SlamResult {
   grid::Map map;
   core::Trajectory trajectory;  // one pose per scan
   core::Stats stats;
+  long long unmatched_scans = 0;  // with known poses: scans that had none
 };
+
+// Mapping with known poses (no SLAM): each scan at the pose of `known` nearest in time within
+// max_dt; the trajectory holds the poses used, the stats the scans with and without one.
+// A core::InputError naming `known_source` when no scan has a pose.
+SlamResult MapWithKnownPoses(const std::vector<core::LaserScan>& scans,
+                             const core::Trajectory& known, const std::string& known_source,
+                             double max_dt, const SlamOptions& options);
 
 // SLAM over the scans (in time order); `progress(done, total)` is called now and then.
 SlamResult RunSlam(const std::vector<core::LaserScan>& scans, const SlamOptions& options,
