@@ -10,12 +10,17 @@
 
 namespace autonav::slam {
 
-// How the final map is drawn from all scans at their final poses: a fresh probability grid with its
-// own hit/miss model (one map for the user, not the matcher's submaps), thresholded as map_server
-// does: occupied above occupied_thresh, free below free_thresh, unknown between and where no beam
-// went.
+// How the final map is drawn from all scans at their final poses, in one of two models:
+// - "ratio" (default): the counting model of Hähnel et al. — a cell is occupied when at least
+//   `occupied_ratio` of the beams that reached it ended in it, free when beams crossed it less
+//   often than that, unknown when none reached it. With sparse logs it keeps walls whole: the odds
+//   model lets the many grazing misses of later scans erase wall cells a few hits made.
+// - "odds": a fresh probability grid with its own hit/miss odds, thresholded as map_server does
+//   (occupied above occupied_thresh, free below free_thresh, unknown between).
 struct MapOptions {
   double resolution = 0.05;
+  int model = 0;  // 0: ratio, 1: odds
+  double occupied_ratio = 0.25;
   double hit_probability = 0.7;
   double miss_probability = 0.4;
   double occupied_thresh = 0.65;

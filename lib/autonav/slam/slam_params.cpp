@@ -83,9 +83,11 @@ const std::vector<Param>& Params() {
        [](SlamOptions* o) { return &o->global.optimizer.huber_scale; }, 1e-6, 1e6},
       {"outlier", "whitened error that removes a loop closure",
        [](SlamOptions* o) { return &o->global.outlier_threshold; }, 0, 1e9},
-      {"map_hit", "final map hit probability",
+      {"map_occupied_ratio", "ratio map: share of beams ending in a cell that makes it occupied",
+       [](SlamOptions* o) { return &o->map.occupied_ratio; }, 1e-6, 1},
+      {"map_hit", "final map hit probability (odds model)",
        [](SlamOptions* o) { return &o->map.hit_probability; }, 0.5001, 0.9},
-      {"map_miss", "final map miss probability",
+      {"map_miss", "final map miss probability (odds model)",
        [](SlamOptions* o) { return &o->map.miss_probability; }, 0.1, 0.4999},
   };
   return params;
@@ -102,6 +104,8 @@ const std::vector<IntParam>& IntParams() {
   static const std::vector<IntParam> params = {
       {"scans_per_submap", "scans before a new submap begins (each holds twice this)",
        [](SlamOptions* o) { return &o->local.scans_per_submap; }, 1, 100000},
+      {"map_model", "final map: 0 beam-count ratio, 1 hit/miss odds",
+       [](SlamOptions* o) { return &o->map.model; }, 0, 1},
       {"loop_min_points", "points the loop-closure filter keeps at least",
        [](SlamOptions* o) { return &o->loop_filter.min_points; }, 1, 100000},
       {"loop_depth", "branch-and-bound pyramid levels",
