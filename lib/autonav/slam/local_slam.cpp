@@ -5,14 +5,10 @@
 #include <chrono>
 #include <cmath>
 
+#include "autonav/core/stopwatch.h"
+
 namespace autonav::slam {
-namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
+using core::SecondsSince;
 
 LocalSlam::LocalSlam(const LocalSlamOptions& options)
     : options_(options),

@@ -7,14 +7,10 @@
 #include <set>
 #include <utility>
 
+#include "autonav/core/stopwatch.h"
+
 namespace autonav::slam {
-namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
+using core::SecondsSince;
 
 PoseGraph::PoseGraph(const PoseGraphOptions& options, const ActiveSubmaps& submaps)
     : options_(options), submaps_(submaps) {}

@@ -3,14 +3,10 @@
 
 #include <chrono>
 
+#include "autonav/core/stopwatch.h"
+
 namespace autonav::slam {
-namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
+using core::SecondsSince;
 
 Slam::Slam(const SlamOptions& options)
     : options_(options), local_(std::make_unique<LocalSlam>(options.local)) {
