@@ -56,18 +56,6 @@ struct Flags {
     app.add_option("--tolerance", tolerance, "With --scen: optimum tolerance")
         ->capture_default_str();
   }
-
-  std::vector<std::pair<std::string, std::string>> ParamPairs() const {
-    std::vector<std::pair<std::string, std::string>> pairs;
-    for (const std::string& p : params) {
-      size_t eq = p.find('=');
-      if (eq == std::string::npos || eq == 0) {
-        throw UsageError("--param: expected KEY=VALUE, got '" + p + "'");
-      }
-      pairs.emplace_back(p.substr(0, eq), p.substr(eq + 1));
-    }
-    return pairs;
-  }
 };
 
 std::string Point(autonav::core::Vec2 p) {
@@ -83,7 +71,7 @@ ExitCode RunScenario(const autonav::app::Tool& tool, const Flags& f) {
   }
   autonav::plan::ScenarioOptions options;
   options.algo = f.options.algo;
-  options.params = f.ParamPairs();
+  options.params = autonav::app::ParamPairs(f.params);
   options.connect = f.options.grid.connect;
   options.tolerance = f.tolerance;
   autonav::plan::ConfigurePlanner(options.algo, options.params);  // fail before reading
@@ -108,7 +96,7 @@ ExitCode RunQuery(const autonav::app::Tool& tool, Flags& f) {
   if (f.start.empty() || f.goal.empty()) throw UsageError("--start and --goal are required");
   f.options.start = autonav::app::ParsePoint(f.start, "--start");
   f.options.goal = autonav::app::ParsePoint(f.goal, "--goal");
-  f.options.params = f.ParamPairs();
+  f.options.params = autonav::app::ParamPairs(f.params);
   f.options.grid.unknown_blocks = f.unknown == "obstacle";
   auto planner = autonav::plan::ConfigurePlanner(f.options.algo, f.options.params);
   if (f.map_path.empty() && !planner->uses_obstacles()) throw UsageError("a MAP is required");

@@ -59,7 +59,7 @@ void Commit(io::OutputFile* log, const std::string& truth_path,
 
 ExitCode Explore(const autonav::app::Tool& tool, Flags& f) {
   sim::ExploreOptions& o = f.explore;
-  o.params = sim::ParamPairs(f.params);
+  o.params = autonav::app::ParamPairs(f.params);
   const autonav::core::Pose2 start = sim::ParsePose(f.start, "--start");
   autonav::grid::Map world = io::ReadMap(f.world);
   o.header = "an-sim explore: world=" + f.world + " start=" + f.start + " policy=" + o.policy +

@@ -31,12 +31,8 @@ struct Flags {
 void SetParams(const Flags& f, autonav::slam::SlamOptions* options) {
   options->local.resolution = options->map.resolution = options->refinement.resolution =
       f.resolution;
-  for (const std::string& p : f.params) {
-    size_t eq = p.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw autonav::core::UsageError("--param: expected NAME=VALUE, got '" + p + "'");
-    autonav::slam::SetSlamParam(options, p.substr(0, eq), p.substr(eq + 1));
-  }
+  for (const auto& [name, value] : autonav::app::ParamPairs(f.params))
+    autonav::slam::SetSlamParam(options, name, value);
 }
 
 std::vector<autonav::core::LaserScan> ReadLogs(const autonav::app::Tool& tool, const Flags& f) {

@@ -70,6 +70,18 @@ void Tool::WriteStats(const core::Stats& stats) const {
   out.Commit();
 }
 
+std::vector<std::pair<std::string, std::string>> ParamPairs(const std::vector<std::string>& texts) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const std::string& p : texts) {
+    size_t eq = p.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw core::UsageError("--param: expected KEY=VALUE, got '" + p + "'");
+    }
+    pairs.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+  }
+  return pairs;
+}
+
 core::Vec2 ParsePoint(const std::string& text, const std::string& option) {
   double v[2];
   if (!core::ParseNumberList(text, 2, v)) {

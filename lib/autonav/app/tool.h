@@ -5,6 +5,8 @@
 
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "autonav/core/error.h"
 #include "autonav/core/geometry.h"
@@ -43,6 +45,9 @@ class Tool {
   bool verbose_ = false;
   std::string stats_path_;
 };
+
+// Splits repeatable `--param KEY=VALUE` texts into pairs; a usage error names a malformed one.
+std::vector<std::pair<std::string, std::string>> ParamPairs(const std::vector<std::string>& texts);
 
 // Parses "X,Y" given to option `option`; a usage error otherwise.
 core::Vec2 ParsePoint(const std::string& text, const std::string& option);

@@ -190,18 +190,6 @@ void RegisterExploreFlags(CLI::App* app, ExploreOptions* o, std::vector<std::str
       ->capture_default_str();
 }
 
-std::vector<std::pair<std::string, std::string>> ParamPairs(const std::vector<std::string>& texts) {
-  std::vector<std::pair<std::string, std::string>> pairs;
-  for (const std::string& p : texts) {
-    size_t eq = p.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw core::UsageError("--param: expected KEY=VALUE, got '" + p + "'");
-    }
-    pairs.emplace_back(p.substr(0, eq), p.substr(eq + 1));
-  }
-  return pairs;
-}
-
 void RegisterFollowFlags(CLI::App* app, FollowOptions* o) {
   PursuitOptions& p = o->pursuit;
   app->add_option("--lookahead", p.lookahead, "Pure pursuit lookahead, m")->capture_default_str();

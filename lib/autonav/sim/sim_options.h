@@ -49,8 +49,6 @@ class SimFlags {
 
 // Subcommand options beside the simulation's.
 void RegisterExploreFlags(CLI::App* app, ExploreOptions* options, std::vector<std::string>* params);
-// Splits --param KEY=VALUE texts; core::UsageError when one has no '='.
-std::vector<std::pair<std::string, std::string>> ParamPairs(const std::vector<std::string>& texts);
 void RegisterFollowFlags(CLI::App* app, FollowOptions* options);
 
 // Reads a YAML mapping of flag names (without "--") to values, e.g. `beams: 361`,
