@@ -19,6 +19,11 @@ InputFile::InputFile(const std::string& path) : name_(path == "-" ? "<stdin>" : 
     stream_ = &std::cin;
     return;
   }
+  // A directory opens as a file that fails on the first read; say what it is instead.
+  struct stat st;
+  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    throw core::IoError(path, std::string("cannot open: ") + std::strerror(EISDIR));
+  }
   file_.open(path, std::ios::binary);
   if (!file_) throw core::IoError(path, std::string("cannot open: ") + std::strerror(errno));
   stream_ = &file_;
