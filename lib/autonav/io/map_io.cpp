@@ -71,9 +71,13 @@ MapYaml ParseMapYaml(std::istream& in, const std::string& source) {
   if (YAML::Node n = root["free_thresh"]) m.free_thresh = NumberField(n, "free_thresh", source);
   if (m.occupied_thresh < 0 || m.occupied_thresh > 1 || m.free_thresh < 0 ||
       m.free_thresh > m.occupied_thresh) {
-    throw core::InputError(
-        source, LineOf(root["free_thresh"] ? root["free_thresh"] : root["occupied_thresh"]),
-        "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
+    // The line of occupied_thresh when it is out of [0, 1], else of the free_thresh that is
+    // out of order (or of occupied_thresh, when free_thresh is the default).
+    bool occupied_bad = m.occupied_thresh < 0 || m.occupied_thresh > 1;
+    YAML::Node culprit =
+        occupied_bad || !root["free_thresh"] ? root["occupied_thresh"] : root["free_thresh"];
+    throw core::InputError(source, LineOf(culprit),
+                           "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
   }
   if (YAML::Node n = root["mode"]) {
     m.mode = n.Scalar();
