@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
   app.add_option("--start", start_text, "Required first way-point X,Y");
   app.add_option("--goal", goal_text, "Required last way-point X,Y");
   app.add_option("--tolerance", options.tolerance, "Start/goal tolerance in metres")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--unknown", unknown, "How unknown cells count: obstacle or free")
       ->capture_default_str()
       ->check(CLI::IsMember({"obstacle", "free"}));
