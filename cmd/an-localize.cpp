@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
                  "last cloud)");
   app.add_option("--particles-at", particles_at, "Times T1,T2,...: the first scan at or after each")
       ->delimiter(',');
-  app.add_option("--particles-every", particles_every, "Every N-th scan's cloud");
+  app.add_option("--particles-every", particles_every, "Every N-th scan's cloud")
+      ->check(CLI::NonNegativeNumber);
   flags.Register(&app, &options);
 
   return tool.Run(argc, argv, [&] {
