@@ -63,7 +63,8 @@ struct Flags {
                    "Run every query of a MovingAI .scen file on its map (found beside it)");
     app.add_option("--per-query", per_query_path, "With --scen: per-query CSV report");
     app.add_option("--tolerance", tolerance, "With --scen: optimum tolerance")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--steps", steps,
                    "smt: moves M, or auto for the smallest M with a plan (default auto)");
     app.add_option("--max-step", smt.max_step, "smt: each move is shorter than this per axis (m)");
