@@ -72,6 +72,7 @@ ExitCode Map(const autonav::app::Tool& tool, Flags& f) {
 ExitCode Scans(const autonav::app::Tool& tool, Flags& f) {
   if (f.scans.neighbours < 1) throw autonav::core::UsageError("--neighbours must be at least 1");
   if (!(f.scans.resolution > 0)) throw autonav::core::UsageError("--resolution must be positive");
+  if (!(f.scans.max_dt >= 0)) throw autonav::core::UsageError("--max-dt must be >= 0");
   io::ScanLog log = io::ReadScanLog(f.estimate);
   autonav::core::Trajectory trajectory = io::ReadTrajectoryFile(f.truth);
   if (log.truncated_line > 0) {
