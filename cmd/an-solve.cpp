@@ -62,6 +62,11 @@ int main(int argc, char** argv) {
   return tool.Run(argc, argv, [&] {
     std::string text = autonav::io::ReadAll(formula_path);
     std::string name = formula_path == "-" ? "<stdin>" : formula_path;
+    if (!smt::HasCheckSat(text)) {
+      throw autonav::core::InputError(name, 0,
+                                      "no (check-sat) command: nothing for a solver to "
+                                      "answer (an empty or cut-off formula?)");
+    }
     std::vector<std::string> solvers = {options.solver};
     if (!portfolio.empty()) {
       if (app.count("--solver")) {

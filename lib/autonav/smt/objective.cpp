@@ -104,6 +104,16 @@ bool HasObjective(const std::string& text) {
   return false;
 }
 
+bool HasCheckSat(const std::string& text) {
+  const std::string command = "(check-sat";
+  for (size_t at = text.find(command); at != std::string::npos; at = text.find(command, at + 1)) {
+    size_t line = text.rfind('\n', at);
+    size_t from = line == std::string::npos ? 0 : line + 1;
+    if (text.find(';', from) > at) return true;  // no ';' before it on its line: not a comment
+  }
+  return false;
+}
+
 bool SupportsObjectives(const std::string& solver) {
   if (solver == "z3") return true;
   std::vector<std::string> words = SplitCommand(solver);

@@ -21,6 +21,10 @@ double LengthObjectiveError(const EncodeOptions& options);
 // Whether an SMT-LIB text asks for an optimum: a `(minimize` or `(maximize` command.
 bool HasObjective(const std::string& text);
 
+// Whether an SMT-LIB text asks anything at all: a `(check-sat` (or `(check-sat-assuming`) outside
+// a comment. Without one a solver prints no answer, and the text is no formula to solve.
+bool HasCheckSat(const std::string& text);
+
 // Whether `solver` (an-solve --solver) reads OMT commands: the built-in z3 and any command whose
 // program is z3. cvc5 1.0.3, yices and others reject `(minimize ...)`.
 bool SupportsObjectives(const std::string& solver);
