@@ -13,6 +13,7 @@ add_subdirectory(sim)
 add_subdirectory(localize)
 add_subdirectory(slam)
 add_subdirectory(eval)
+add_subdirectory(bench)
 
 add_library(autonav INTERFACE)
 get_property(modules GLOBAL PROPERTY AUTONAV_MODULES)

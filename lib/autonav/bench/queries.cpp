@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: MIT
+#include "autonav/bench/queries.h"
+
+#include <fstream>
+#include <sstream>
+#include <tuple>
+
+#include "autonav/core/error.h"
+#include "autonav/core/format.h"
+#include "autonav/io/files.h"
+#include "autonav/io/map_io.h"
+#include "autonav/io/movingai_scen.h"
+#include "autonav/plan/grid_graph.h"
+#include "autonav/sim/random.h"
+
+namespace autonav::bench {
+namespace {
+
+// The same checks as an-plan --scen: the query's map size, and a free start and goal.
+void CheckScenQuery(const io::ScenQuery& q, const grid::Map& map, const std::string& source,
+                    const std::string& map_name) {
+  auto fail = [&](const std::string& what) { throw core::InputError(source, q.line, what); };
+  if (q.map_width != map.width() || q.map_height != map.height()) {
+    fail("query is for a " + std::to_string(q.map_width) + "x" + std::to_string(q.map_height) +
+         " map but " + map_name + " is " + std::to_string(map.width()) + "x" +
+         std::to_string(map.height()));
+  }
+  for (auto [what, x, y] :
+       {std::tuple{"start", q.start_x, q.start_y}, std::tuple{"goal", q.goal_x, q.goal_y}}) {
+    std::string at = std::string(what) + " (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+    if (x >= map.width() || y >= map.height()) fail(at + " lies outside " + map_name);
+    if (map.at(x, map.height() - 1 - y) != grid::Cell::kFree)
+      fail(at + " is blocked in " + map_name);
+  }
+}
+
+// Connected regions of the free nodes (4-neighbours: without corner cutting, an 8-connected
+// grid joins exactly the nodes that 4-neighbour steps join). -1 for blocked nodes.
+std::vector<int> Regions(const plan::GridGraph& g) {
+  static constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
+  std::vector<int> region(static_cast<size_t>(g.width()) * g.height(), -1);
+  auto index = [&](int x, int y) { return static_cast<size_t>(y) * g.width() + x; };
+  std::vector<std::pair<int, int>> stack;
+  int next = 0;
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      if (!g.Free(x, y) || region[index(x, y)] >= 0) continue;
+      region[index(x, y)] = next;
+      stack.assign(1, {x, y});
+      while (!stack.empty()) {
+        auto [cx, cy] = stack.back();
+        stack.pop_back();
+        for (int k = 0; k < 4; ++k) {
+          int nx = cx + kDx[k], ny = cy + kDy[k];
+          if (!g.Free(nx, ny) || region[index(nx, ny)] >= 0) continue;
+          region[index(nx, ny)] = next;
+          stack.push_back({nx, ny});
+        }
+      }
+      ++next;
+    }
+  }
+  return region;
+}
+
+}  // namespace
+
+std::vector<BenchQuery> ScenarioQueries(const std::string& scen_path, const std::string& map_path) {
+  io::Scenario scenario = io::ReadMovingAiScenFile(scen_path);
+  std::string map_name = map_path.empty() ? io::ScenarioMapPath(scen_path, scenario) : map_path;
+  grid::Map map = io::ReadMap(map_name);
+  std::vector<BenchQuery> queries;
+  for (const io::ScenQuery& q : scenario.queries) {
+    CheckScenQuery(q, map, scenario.source, map_name);
+    BenchQuery b;
+    b.map = map_name;
+    b.id = std::to_string(queries.size());
+    b.start = map.CellCenter(q.start_x, map.height() - 1 - q.start_y);
+    b.goal = map.CellCenter(q.goal_x, map.height() - 1 - q.goal_y);
+    b.optimum = q.optimum;
+    queries.push_back(b);
+  }
+  return queries;
+}
+
+std::vector<BenchQuery> ReadPairs(std::istream& in, const std::string& source) {
+  std::vector<BenchQuery> queries;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    std::istringstream fields(line);
+    std::vector<std::string> f;
+    for (std::string w; fields >> w;) f.push_back(w);
+    if (f.empty() || f[0][0] == '#') continue;
+    auto fail = [&](const std::string& what) { throw core::InputError(source, n, what); };
+    if (f.size() != 7) {
+      fail("expected 7 fields (name map start goal steps max_step inflate), got " +
+           std::to_string(f.size()));
+    }
+    BenchQuery q;
+    q.id = f[0];
+    q.map = f[1];
+    double start[2], goal[2], max_step, inflate;
+    if (!core::ParseNumberList(f[2], 2, start)) fail("start: expected X,Y, got '" + f[2] + "'");
+    if (!core::ParseNumberList(f[3], 2, goal)) fail("goal: expected X,Y, got '" + f[3] + "'");
+    if (!core::ParseDouble(f[5], &max_step) || !(max_step > 0)) {
+      fail("max_step: expected a positive number, got '" + f[5] + "'");
+    }
+    if (!core::ParseDouble(f[6], &inflate) || inflate < 0) {
+      fail("inflate: expected a number >= 0, got '" + f[6] + "'");
+    }
+    q.start = {start[0], start[1]};
+    q.goal = {goal[0], goal[1]};
+    q.max_step = max_step;
+    q.inflate = inflate;
+    queries.push_back(q);
+  }
+  return queries;
+}
+
+std::vector<BenchQuery> ReadPairsFile(const std::string& path) {
+  io::InputFile in(path);
+  return ReadPairs(in.stream(), path);
+}
+
+std::vector<BenchQuery> RandomQueries(const std::string& map_path, int count, uint64_t seed,
+                                      double inflate) {
+  grid::Map map = io::ReadMap(map_path);
+  plan::GridOptions options;
+  options.inflate = inflate;
+  plan::GridGraph graph(map, options);
+  std::vector<int> region = Regions(graph);
+  std::vector<std::pair<int, int>> free;
+  for (int y = 0; y < graph.height(); ++y) {
+    for (int x = 0; x < graph.width(); ++x) {
+      if (graph.Free(x, y)) free.push_back({x, y});
+    }
+  }
+  auto region_of = [&](std::pair<int, int> n) {
+    return region[static_cast<size_t>(n.second) * graph.width() + n.first];
+  };
+  sim::Random rng(seed);
+  auto draw = [&] { return free[static_cast<size_t>(rng.Uniform() * free.size())]; };
+  std::vector<BenchQuery> queries;
+  for (long long tries = 0;
+       free.size() >= 2 && static_cast<int>(queries.size()) < count && tries < 1000LL * count;
+       ++tries) {
+    std::pair<int, int> s = draw(), g = draw();
+    if (s == g || region_of(s) != region_of(g)) continue;
+    BenchQuery q;
+    q.map = map_path;
+    q.id = "r" + std::to_string(seed) + "-" + std::to_string(queries.size() + 1);
+    q.start = graph.NodePoint(s.first, s.second);
+    q.goal = graph.NodePoint(g.first, g.second);
+    q.inflate = inflate;
+    queries.push_back(q);
+  }
+  if (static_cast<int>(queries.size()) < count) {
+    throw core::InputError(map_path, 0,
+                           "found no two connected free cells for a robot of radius " +
+                               core::FormatFixed(inflate) + " m");
+  }
+  return queries;
+}
+
+}  // namespace autonav::bench
