@@ -34,13 +34,13 @@ std::vector<Params> PlannerParams(const JobsOptions& o) {
 }
 
 std::vector<BenchQuery> Queries(const JobsOptions& o) {
-  if (o.scens.empty() && o.pairs.empty() && o.random == 0) {
-    throw core::UsageError("no queries: give --scen SCEN, --pairs FILE or --map MAP --random N");
-  }
   if (o.random > 0 && o.maps.empty()) throw core::UsageError("--random N needs --map MAP...");
   if (o.random == 0 && !o.maps.empty()) {
     throw core::UsageError(
         "--map names the maps of --random N (scenarios and pairs files name their own maps)");
+  }
+  if (o.scens.empty() && o.pairs.empty() && o.random == 0) {
+    throw core::UsageError("no queries: give --scen SCEN, --pairs FILE or --map MAP --random N");
   }
   std::vector<BenchQuery> queries;
   auto add = [&](std::vector<BenchQuery> more) {
