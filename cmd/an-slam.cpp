@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,10 @@ int main(int argc, char** argv) {
     autonav::slam::SlamOptions options;
     SetParams(f, &options);
     std::vector<autonav::core::LaserScan> scans = ReadLogs(tool, f);
+    // Opened before the work, committed after the map: a path that cannot be written fails
+    // first and leaves no map behind.
+    std::optional<autonav::io::OutputFile> trajectory;
+    if (!f.trajectory.empty()) trajectory.emplace(f.trajectory);
     autonav::slam::SlamResult result;
     if (!f.poses.empty()) {
       result = autonav::slam::MapWithKnownPoses(scans, autonav::io::ReadTrajectoryFile(f.poses),
@@ -96,12 +101,9 @@ int main(int argc, char** argv) {
       });
       if (show) std::cerr << "\n";
     }
+    if (trajectory) autonav::io::WriteTrajectory(trajectory->stream(), result.trajectory);
     autonav::io::WriteMap(f.output, result.map);
-    if (!f.trajectory.empty()) {
-      autonav::io::OutputFile out(f.trajectory);
-      autonav::io::WriteTrajectory(out.stream(), result.trajectory);
-      out.Commit();
-    }
+    if (trajectory) trajectory->Commit();
     tool.WriteStats(result.stats);
     tool.Info(std::to_string(scans.size()) + " scans -> " + f.output + ": " +
               std::to_string(result.map.width()) + " x " + std::to_string(result.map.height()) +
