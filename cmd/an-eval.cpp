@@ -2,6 +2,7 @@
 // an-eval: accuracy of an estimated trajectory (ATE, RPE, convergence) or occupancy map
 // (occupied-cell precision, recall, F1) against the truth.
 #include <iostream>
+#include <optional>
 
 #include "autonav/app/tool.h"
 #include "autonav/core/format.h"
@@ -42,16 +43,14 @@ ExitCode Trajectory(const autonav::app::Tool& tool, Flags& f) {
   autonav::core::Trajectory estimate = io::ReadTrajectoryFile(f.estimate);
   autonav::core::Trajectory truth = io::ReadTrajectoryFile(f.truth);
   eval::TrajectoryEval e = eval::EvaluateTrajectory(estimate, truth, f.traj, {f.estimate, f.truth});
-  if (!f.output.empty()) {
-    io::OutputFile out(f.output);
-    eval::WritePoseErrors(out.stream(), e);
-    out.Commit();
-  }
-  if (!f.transform_out.empty()) {
-    io::OutputFile out(f.transform_out);
-    eval::WriteTransform(out.stream(), e.transform);
-    out.Commit();
-  }
+  // Both files open before either is committed: one that cannot be written leaves neither.
+  std::optional<io::OutputFile> out, transform_out;
+  if (!f.output.empty()) out.emplace(f.output);
+  if (!f.transform_out.empty()) transform_out.emplace(f.transform_out);
+  if (out) eval::WritePoseErrors(out->stream(), e);
+  if (transform_out) eval::WriteTransform(transform_out->stream(), e.transform);
+  if (out) out->Commit();
+  if (transform_out) transform_out->Commit();
   if (e.unmatched > 0) {
     tool.Warn(std::to_string(e.unmatched) + " of " + std::to_string(estimate.poses.size()) +
               " poses of " + f.estimate + " have no truth pose within --max-dt " +
