@@ -73,13 +73,13 @@ ExitCode Scans(const autonav::app::Tool& tool, Flags& f) {
   if (!(f.scans.resolution > 0)) throw autonav::core::UsageError("--resolution must be positive");
   if (!(f.scans.max_dt >= 0)) throw autonav::core::UsageError("--max-dt must be >= 0");
   io::ScanLog log = io::ReadScanLog(f.estimate);
-  autonav::core::Trajectory trajectory = io::ReadTrajectoryFile(f.truth);
   if (log.truncated_line > 0) {
     tool.Warn(f.estimate + ":" + std::to_string(log.truncated_line) +
               ": the last line is cut off; ignored");
   }
   if (log.scans.empty())
     throw autonav::core::InputError(f.estimate, 0, "no laser scans in the log");
+  autonav::core::Trajectory trajectory = io::ReadTrajectoryFile(f.truth);
   eval::ScanConsistency c = eval::EvaluateScanConsistency(log.scans, trajectory, f.scans, f.truth);
   if (c.unmatched > 0) {
     tool.Warn(std::to_string(c.unmatched) + " of " + std::to_string(log.scans.size()) +
