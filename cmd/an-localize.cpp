@@ -118,11 +118,11 @@ int main(int argc, char** argv) {
     loc::LocalizeResult r = loc::Localize(options, map, map_path, reader, hooks);
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - clock;
     if (progress) std::cerr << "\r\033[K" << std::flush;
-
     if (reader.truncated_line() > 0) {
       tool.Warn(in.name() + ":" + std::to_string(reader.truncated_line()) +
                 ": the last line is cut off; ignored");
     }
+
     io::OutputFile out(output);
     io::WriteTrajectory(out.stream(), r.trajectory);
     if (clouds) {
