@@ -3,6 +3,7 @@
 
 #include <iostream>
 #include <new>
+#include <sstream>
 
 #include "autonav/core/format.h"
 #include "autonav/io/files.h"
@@ -42,9 +43,19 @@ int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body
     return static_cast<int>(core::ExitCode::kBadInput);
   }
   try {
-    return static_cast<int>(body());
+    if (!stats_path_.empty()) stats_out_.emplace(stats_path_);
+    core::ExitCode code = body();
+    CommitStats();
+    return static_cast<int>(code);
   } catch (const core::Error& e) {
     std::cerr << name_ << ": error: " << e.what() << "\n";
+    if (e.code() != core::ExitCode::kBadInput) {
+      try {
+        CommitStats();  // a solver without an answer still ran: its statistics stay
+      } catch (const core::Error&) {
+        // the first error is the one reported
+      }
+    }
     return static_cast<int>(e.code());
   } catch (const std::bad_alloc&) {
     std::cerr << name_ << ": error: out of memory\n";
@@ -65,9 +76,16 @@ void Tool::Warn(const std::string& line) const {
 
 void Tool::WriteStats(const core::Stats& stats) const {
   if (stats_path_.empty()) return;
-  io::OutputFile out(stats_path_);
-  io::WriteStatsJson(out.stream(), stats);
-  out.Commit();
+  std::ostringstream json;
+  io::WriteStatsJson(json, stats);
+  stats_json_ = json.str();
+  stats_written_ = true;
+}
+
+void Tool::CommitStats() {
+  if (!stats_out_ || !stats_written_) return;
+  stats_out_->stream() << stats_json_;
+  stats_out_->Commit();
 }
 
 std::vector<std::pair<std::string, std::string>> ParamPairs(const std::vector<std::string>& texts) {

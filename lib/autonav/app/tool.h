@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "autonav/core/error.h"
 #include "autonav/core/geometry.h"
 #include "autonav/core/stats.h"
+#include "autonav/io/files.h"
 
 namespace autonav::app {
 
@@ -35,15 +37,23 @@ class Tool {
   void Info(const std::string& line) const;
   // "an-X: warning: ..." on stderr, unless --quiet.
   void Warn(const std::string& line) const;
-  // Writes `stats` as JSON to the --stats file, when one was given.
+  // Writes `stats` as JSON to the --stats file, when one was given (the last call wins). Run()
+  // opens the file before the body, so that a path that cannot be written fails first, and
+  // commits it when the run ends with status 0, 1 or 3 (an answer, or none from the solver):
+  // after bad input or usage (2) no statistics are left behind, as no other output is.
   void WriteStats(const core::Stats& stats) const;
 
  private:
+  void CommitStats();
+
   std::string name_;
   CLI::App app_;
   bool quiet_ = false;
   bool verbose_ = false;
   std::string stats_path_;
+  std::optional<io::OutputFile> stats_out_;
+  mutable std::string stats_json_;  // WriteStats is a report on a const Tool
+  mutable bool stats_written_ = false;
 };
 
 // Splits repeatable `--param KEY=VALUE` texts into pairs; a usage error names a malformed one.
