@@ -13,7 +13,9 @@
 #include "autonav/io/map_io.h"
 #include "autonav/io/movingai.h"
 #include "autonav/io/obstacles_csv.h"
+#include "autonav/io/param_file.h"
 #include "autonav/io/pgm.h"
+#include "autonav/io/scan_log.h"
 
 namespace autonav::io {
 namespace {
@@ -167,6 +169,22 @@ TEST(OutputFileTest, DevicesAreWrittenInPlace) {
   struct stat st;
   ASSERT_EQ(stat("/dev/null", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode));  // not replaced by a regular file
+}
+
+TEST(StreamReaderTest, ParamsAndScanLogsReadFromStreams) {
+  std::istringstream params("beams: 19\nrange-noise: [1, 2]\n");
+  std::vector<ParamEntry> entries = ReadParams(params, "p.yaml");
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_EQ(entries[1].value, "1,2");
+  EXPECT_EQ(entries[1].line, 2);
+  std::istringstream bad("beams: [\n");
+  EXPECT_EQ(ErrorOf([&] { ReadParams(bad, "p.yaml"); }).rfind("p.yaml:", 0), 0u);
+  std::istringstream log(
+      "ODOM 1 2 0 0 0 0 5 host 5\nRAWLASER1 0 -1.5 3 1 8 0.01 0 2 1 2 0 6 h 6\n");
+  ScanLog scans = ReadScanLog(log, "l.clf");
+  ASSERT_EQ(scans.scans.size(), 1u);
+  EXPECT_EQ(scans.scans[0].robot_pose.x, 1);  // RAWLASER1 takes the last odometry pose
+  EXPECT_EQ(scans.odometry_messages, 1);
 }
 
 }  // namespace

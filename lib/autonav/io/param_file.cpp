@@ -4,22 +4,21 @@
 #include <yaml-cpp/yaml.h>
 
 #include "autonav/core/error.h"
+#include "autonav/io/files.h"
 
 namespace autonav::io {
 
-std::vector<ParamEntry> ReadParamFile(const std::string& path) {
+std::vector<ParamEntry> ReadParams(std::istream& in, const std::string& source) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw core::IoError(path, "cannot open");
+    root = YAML::Load(in);
   } catch (const YAML::Exception& e) {
-    throw core::InputError(path, e.mark.line + 1, e.msg);
+    throw core::InputError(source, e.mark.line + 1, e.msg);
   }
   std::vector<ParamEntry> entries;
   if (root.IsNull()) return entries;
   if (!root.IsMap()) {
-    throw core::InputError(path, root.Mark().line + 1, "expected flag: value lines");
+    throw core::InputError(source, root.Mark().line + 1, "expected flag: value lines");
   }
   for (const auto& entry : root) {
     const YAML::Node& name = entry.first;
@@ -29,15 +28,20 @@ std::vector<ParamEntry> ReadParamFile(const std::string& path) {
       p.value = node.as<std::string>();
     } else if (node.IsSequence()) {
       for (const auto& item : node) {
-        if (!item.IsScalar()) throw core::InputError(path, p.line, p.key + ": expected a value");
+        if (!item.IsScalar()) throw core::InputError(source, p.line, p.key + ": expected a value");
         p.value += (p.value.empty() ? "" : ",") + item.as<std::string>();
       }
     } else {
-      throw core::InputError(path, p.line, p.key + ": expected a value or a list of values");
+      throw core::InputError(source, p.line, p.key + ": expected a value or a list of values");
     }
     entries.push_back(std::move(p));
   }
   return entries;
+}
+
+std::vector<ParamEntry> ReadParamFile(const std::string& path) {
+  InputFile in(path);
+  return ReadParams(in.stream(), in.name());
 }
 
 }  // namespace autonav::io

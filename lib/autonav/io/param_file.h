@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,8 @@ struct ParamEntry {
 };
 
 // Reads a YAML parameter file of `flag: value` (or `flag: [a, b]`) lines, in file order.
-// Errors name the file and line.
+// Errors name `source` (the file) and the line.
+std::vector<ParamEntry> ReadParams(std::istream& in, const std::string& source);
 std::vector<ParamEntry> ReadParamFile(const std::string& path);
 
 }  // namespace autonav::io

@@ -7,7 +7,11 @@ namespace autonav::io {
 
 ScanLog ReadScanLog(const std::string& path) {
   CarmenLogInput input(path);
-  CarmenLogReader reader(input.stream(), input.name());
+  return ReadScanLog(input.stream(), input.name());
+}
+
+ScanLog ReadScanLog(std::istream& in, const std::string& source) {
+  CarmenLogReader reader(in, source);
   ScanLog log;
   CarmenMessage m;
   bool have_odometry = false;

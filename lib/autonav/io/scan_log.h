@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -20,5 +21,7 @@ struct ScanLog {
 
 // Reads a whole log (plain, .gz or "-"); errors as CarmenLogReader's.
 ScanLog ReadScanLog(const std::string& path);
+// The same from an uncompressed stream; errors name `source`.
+ScanLog ReadScanLog(std::istream& in, const std::string& source);
 
 }  // namespace autonav::io
