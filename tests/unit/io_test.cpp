@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "autonav/app/tool.h"
 #include "autonav/core/error.h"
 #include "autonav/io/files.h"
 #include "autonav/io/map_io.h"
@@ -185,6 +186,16 @@ TEST(StreamReaderTest, ParamsAndScanLogsReadFromStreams) {
   ASSERT_EQ(scans.scans.size(), 1u);
   EXPECT_EQ(scans.scans[0].robot_pose.x, 1);  // RAWLASER1 takes the last odometry pose
   EXPECT_EQ(scans.odometry_messages, 1);
+}
+
+// The findings of fuzz/ and the resource limits (docs/fuzzing.md).
+
+TEST(FuzzFindingTest, ErrorsPrintOnOneLine) {
+  // Messages quote bytes of bad files; the tools print them with control characters escaped.
+  EXPECT_EQ(app::OneLine("f.csv:3: '0.05\r\x0f' is not a number"),
+            "f.csv:3: '0.05\\r\\x0f' is not a number");
+  EXPECT_EQ(app::OneLine("a\nb\tc\x7f"), "a\\nb\\tc\\x7f");
+  EXPECT_EQ(app::OneLine(std::string(5000, 'x')).size(), 1003u);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/app/tool.h"
 
+#include <cstdio>
 #include <iostream>
 #include <new>
 #include <sstream>
@@ -39,7 +40,7 @@ int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body
     std::cout << app_.version() << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
-    std::cerr << name_ << ": error: " << e.what() << " (see --help)\n";
+    std::cerr << name_ << ": error: " << OneLine(e.what()) << " (see --help)\n";
     return static_cast<int>(core::ExitCode::kBadInput);
   }
   try {
@@ -48,7 +49,7 @@ int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body
     CommitStats();
     return static_cast<int>(code);
   } catch (const core::Error& e) {
-    std::cerr << name_ << ": error: " << e.what() << "\n";
+    std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
     if (e.code() != core::ExitCode::kBadInput) {
       try {
         CommitStats();  // a solver without an answer still ran: its statistics stay
@@ -61,7 +62,7 @@ int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body
     std::cerr << name_ << ": error: out of memory\n";
     return static_cast<int>(core::ExitCode::kNoAnswer);
   } catch (const std::exception& e) {
-    std::cerr << name_ << ": error: internal error: " << e.what() << "\n";
+    std::cerr << name_ << ": error: internal error: " << OneLine(e.what()) << "\n";
     return static_cast<int>(core::ExitCode::kBadInput);
   }
 }
@@ -86,6 +87,27 @@ void Tool::CommitStats() {
   if (!stats_out_ || !stats_written_) return;
   stats_out_->stream() << stats_json_;
   stats_out_->Commit();
+}
+
+std::string OneLine(const std::string& message) {
+  constexpr size_t kMaxLength = 1000;
+  std::string line;
+  for (unsigned char c : message) {
+    if (line.size() >= kMaxLength) {
+      line += "...";
+      break;
+    }
+    if (c >= 0x20 && c != 0x7f) {
+      line += static_cast<char>(c);
+    } else if (c == '\r' || c == '\n' || c == '\t') {
+      line += c == '\r' ? "\\r" : c == '\n' ? "\\n" : "\\t";
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      line += hex;
+    }
+  }
+  return line;
 }
 
 std::vector<std::pair<std::string, std::string>> ParamPairs(const std::vector<std::string>& texts) {

@@ -56,6 +56,10 @@ class Tool {
   mutable bool stats_written_ = false;
 };
 
+// `message` as one printable line: control characters (a CR or NUL quoted from a bad file)
+// become C escapes such as \r and \x0f, and a message longer than 1000 characters is cut.
+std::string OneLine(const std::string& message);
+
 // Splits repeatable `--param KEY=VALUE` texts into pairs; a usage error names a malformed one.
 std::vector<std::pair<std::string, std::string>> ParamPairs(const std::vector<std::string>& texts);
 
