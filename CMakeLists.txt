@@ -10,6 +10,17 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Fuzzing (docs/fuzzing.md, `make fuzz`): everything under ASan and UBSan with libFuzzer's
+# coverage; fuzz/ then builds fuzzers instead of regression replayers. Needs clang.
+option(AUTONAV_FUZZ "Build fuzz/ as libFuzzer targets, everything with ASan/UBSan (clang)" OFF)
+if(AUTONAV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AUTONAV_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fsanitize=fuzzer-no-link -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_package(Threads REQUIRED)
@@ -50,3 +61,4 @@ add_subdirectory(cmd)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(fuzz)

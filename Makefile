@@ -48,3 +48,15 @@ format:
 
 clean:
 	rm -rf $(BUILD) out
+
+# Fuzzing (docs/fuzzing.md): every file reader under libFuzzer, ASan and UBSan (clang), each for
+# FUZZ_SECONDS, one after another; a table of executions and findings; exit 1 on any finding.
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD ?= build-fuzz
+.PHONY: fuzz
+fuzz:
+	@$(MAKE) --no-print-directory setup PACKAGES="$(PACKAGES) clang libclang-rt-14-dev"
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DAUTONAV_FUZZ=ON >/dev/null
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzzers
+	bash fuzz/run.sh $(FUZZ_BUILD)/fuzz $(FUZZ_SECONDS) out/fuzz
