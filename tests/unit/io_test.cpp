@@ -11,6 +11,7 @@
 #include "autonav/app/tool.h"
 #include "autonav/core/error.h"
 #include "autonav/io/files.h"
+#include "autonav/io/formula_header.h"
 #include "autonav/io/map_io.h"
 #include "autonav/io/movingai.h"
 #include "autonav/io/obstacles_csv.h"
@@ -196,6 +197,15 @@ TEST(FuzzFindingTest, ErrorsPrintOnOneLine) {
             "f.csv:3: '0.05\\r\\x0f' is not a number");
   EXPECT_EQ(app::OneLine("a\nb\tc\x7f"), "a\\nb\\tc\\x7f");
   EXPECT_EQ(app::OneLine(std::string(5000, 'x')).size(), 1003u);
+}
+
+TEST(FuzzFindingTest, FormulaHeaderCountsAreCheckedBeforeConversion) {
+  // fuzz/regressions/formula_header: obstacles=2147483648 was converted to int unchecked.
+  std::istringstream in(
+      "; autonav: encoding=lra-faces steps=1 start=1,1 goal=0,0 max_step=2 inflate=0 margin=0 "
+      "bounds=0,0,2,2 obstacles=2147483648\n");
+  EXPECT_EQ(ErrorOf([&] { ReadFormulaHeader(in, "f.smt2"); }),
+            "f.smt2:1: header field 'obstacles' must be a non-negative integer");
 }
 
 }  // namespace

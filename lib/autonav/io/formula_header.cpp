@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/io/formula_header.h"
 
+#include <cmath>
 #include <istream>
 #include <map>
 #include <sstream>
@@ -58,14 +59,20 @@ FormulaHeader ReadFormulaHeader(std::istream& in, const std::string& source) {
                              std::string("header field '") + key + "' is malformed");
     }
   };
+  // A whole number in [lo, hi], checked before any conversion to int.
+  auto whole = [&](const char* key, double lo, double hi, const char* what) {
+    double n;
+    numbers(key, 1, &n);
+    if (n < lo || n > hi || n != std::floor(n)) {
+      throw core::InputError(source, line_no,
+                             std::string("header field '") + key + "' must be " + what);
+    }
+    return static_cast<int>(n);
+  };
   FormulaHeader h;
   h.encoding = get("encoding");
   double v[4];
-  numbers("steps", 1, v);
-  if (v[0] < 1 || v[0] > 1e6 || v[0] != static_cast<int>(v[0])) {
-    throw core::InputError(source, line_no, "header field 'steps' must be a positive integer");
-  }
-  h.steps = static_cast<int>(v[0]);
+  h.steps = whole("steps", 1, 1e6, "a positive integer");
   numbers("start", 2, v);
   h.start = {v[0], v[1]};
   numbers("goal", 2, v);
@@ -75,8 +82,7 @@ FormulaHeader ReadFormulaHeader(std::istream& in, const std::string& source) {
   numbers("margin", 1, &h.margin);
   numbers("bounds", 4, v);
   h.bounds = {v[0], v[1], v[2], v[3]};
-  numbers("obstacles", 1, v);
-  h.obstacles = static_cast<int>(v[0]);
+  h.obstacles = whole("obstacles", 0, 1e9, "a non-negative integer");
   return h;
 }
 
