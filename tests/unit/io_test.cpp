@@ -5,6 +5,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -206,6 +207,75 @@ TEST(FuzzFindingTest, FormulaHeaderCountsAreCheckedBeforeConversion) {
       "bounds=0,0,2,2 obstacles=2147483648\n");
   EXPECT_EQ(ErrorOf([&] { ReadFormulaHeader(in, "f.smt2"); }),
             "f.smt2:1: header field 'obstacles' must be a non-negative integer");
+}
+
+TEST(ResourceLimitTest, PgmBeyondTheCellLimitIsRefusedFromItsHeader) {
+  std::istringstream huge("P5\n100000 100000\n255\n");
+  EXPECT_EQ(ErrorOf([&] { ReadPgm(huge, "h.pgm"); }),
+            "h.pgm:2: image of 100000x100000 pixels exceeds the limit of 2000000000 cells "
+            "(--max-cells)");
+  // Sides whose product overflows 64 bits are refused too, not wrapped around.
+  std::istringstream overflow("P2\n999999999999 999999999999\n255\n");
+  EXPECT_NE(ErrorOf([&] { ReadPgm(overflow, "o.pgm"); }).find("exceeds the limit"),
+            std::string::npos);
+  std::istringstream small("P5\n20 20\n255\n");
+  EXPECT_NE(ErrorOf([&] { ReadPgm(small, "s.pgm", 399); }).find("limit of 399 cells"),
+            std::string::npos);
+}
+
+TEST(ResourceLimitTest, PgmPixelsAreStoredAsTheyArrive) {
+  // 1.6e9 pixels promised, 10 given: the error comes after reading what is there (the reader
+  // allocates in steps, not the promised 1.6 GB first).
+  std::istringstream truncated("P5\n40000 40000\n255\n" + std::string(10, '\x7f'));
+  EXPECT_EQ(ErrorOf([&] { ReadPgm(truncated, "t.pgm"); }),
+            "t.pgm:3: truncated pixel data: expected 1600000000 bytes, got 10");
+  // An image larger than the first step reads whole.
+  const int side = 4097;  // 4097^2 > 2^24 pixels
+  std::string pixels(static_cast<size_t>(side) * side, '\0');
+  for (size_t k = 0; k < pixels.size(); ++k) pixels[k] = static_cast<char>(k % 251);
+  std::istringstream big("P5\n4097 4097\n255\n" + pixels);
+  PgmImage image = ReadPgm(big, "big.pgm");
+  ASSERT_EQ(image.pixels.size(), pixels.size());
+  EXPECT_TRUE(std::equal(image.pixels.begin(), image.pixels.end(), pixels.begin(),
+                         [](uint8_t a, char b) { return a == static_cast<uint8_t>(b); }));
+}
+
+TEST(ResourceLimitTest, MovingAiBeyondTheCellLimitIsRefusedFromItsHeader) {
+  std::istringstream huge("type octile\nheight 100000\nwidth 100000\nmap\n");
+  EXPECT_EQ(ErrorOf([&] { ReadMovingAiMap(huge, "h.map"); }),
+            "h.map:4: map of 100000x100000 cells exceeds the limit of 2000000000 cells "
+            "(--max-cells)");
+  std::istringstream overflow(
+      "type octile\nheight 9000000000000000000\nwidth 9000000000000000000\nmap\n");
+  EXPECT_NE(ErrorOf([&] { ReadMovingAiMap(overflow, "o.map"); }).find("exceeds the limit"),
+            std::string::npos);
+  std::istringstream promised("type octile\nheight 40000\nwidth 40000\nmap\n");
+  EXPECT_EQ(ErrorOf([&] { ReadMovingAiMap(promised, "p.map"); }),
+            "p.map:4: truncated map: expected 40000 rows, got 0");
+}
+
+TEST(ResourceLimitTest, MovingAiRowsBeyondTheFirstStepKeepTheirPlace) {
+  const int side = 4097;  // allocated after row 4095 (2^24 cells of rows); row 4096 goes in last
+  std::string text = "type octile\nheight 4097\nwidth 4097\nmap\n";
+  for (int row = 0; row < side; ++row) {
+    for (int i = 0; i < side; ++i) text += (row + i) % 3 == 0 ? '@' : '.';
+    text += '\n';
+  }
+  std::istringstream in(text);
+  grid::Map map = ReadMovingAiMap(in, "big.map");
+  for (int row : {0, 1, 4095, 4096}) {
+    for (int i : {0, 1, 2, 4096}) {
+      const grid::Cell want = (row + i) % 3 == 0 ? grid::Cell::kOccupied : grid::Cell::kFree;
+      EXPECT_EQ(map.at(i, side - 1 - row), want) << "row " << row << " column " << i;
+    }
+  }
+}
+
+TEST(ResourceLimitTest, GridsCostOneBytePerCell) {
+  static_assert(sizeof(grid::Cell) == 1);
+  grid::Map map(300, 200, 0.05, {0, 0});
+  EXPECT_EQ(map.cells().size(), 60000u);
+  EXPECT_EQ(map.cells().capacity() * sizeof(grid::Cell), 60000u);
 }
 
 }  // namespace

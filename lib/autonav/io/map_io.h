@@ -32,7 +32,7 @@ grid::Map MapFromImage(const MapYaml& yaml, const PgmImage& image);
 
 // Reads a map: a map_server YAML (image resolved relative to the YAML's folder) or, for a path
 // ending in ".map", a MovingAI grid with `movingai_cell` metres per cell.
-grid::Map ReadMap(const std::string& path, long long max_cells = 2000000000LL,
+grid::Map ReadMap(const std::string& path, long long max_cells = kDefaultMaxCells,
                   double movingai_cell = 1.0);
 
 // Writes `yaml_path` and its image (same base name, ".pgm") atomically: 0 occupied, 254 free,

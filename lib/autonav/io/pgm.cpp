@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/io/pgm.h"
 
+#include <algorithm>
 #include <cctype>
 #include <istream>
 #include <ostream>
 
 #include "autonav/core/error.h"
+#include "autonav/io/grid_limit.h"
 
 namespace autonav::io {
 namespace {
@@ -55,6 +57,37 @@ class HeaderReader {
   int line_ = 1;
 };
 
+// Pixels are stored as they arrive: the first kEagerPixels, then all that the header promises.
+// A header that promises more than the file holds thus costs no more memory than the file (a
+// 30-byte file that claims 40000 x 40000 pixels must not allocate 1.6 GB first), and a real
+// image costs one byte per pixel plus at most one copy of the first step.
+constexpr size_t kEagerPixels = size_t{1} << 24;
+
+void ReadBinaryPixels(std::istream& in, size_t count, HeaderReader& header,
+                      std::vector<uint8_t>* pixels) {
+  while (pixels->size() < count) {
+    const size_t have = pixels->size();
+    pixels->resize(have < kEagerPixels ? std::min(count, kEagerPixels) : count);
+    const auto want = static_cast<std::streamsize>(pixels->size() - have);
+    in.read(reinterpret_cast<char*>(pixels->data() + have), want);
+    if (in.gcount() != want) {
+      header.Fail("truncated pixel data: expected " + std::to_string(count) + " bytes, got " +
+                  std::to_string(have + static_cast<size_t>(in.gcount())));
+    }
+  }
+}
+
+void ReadAsciiPixels(size_t count, long long maxval, HeaderReader& header,
+                     std::vector<uint8_t>* pixels) {
+  pixels->reserve(std::min(count, kEagerPixels));
+  for (size_t k = 0; k < count; ++k) {
+    if (k == kEagerPixels) pixels->reserve(count);
+    long long v = header.Number("pixel value");
+    if (v > maxval) header.Fail("pixel value " + std::to_string(v) + " exceeds maxval");
+    pixels->push_back(static_cast<uint8_t>(v));
+  }
+}
+
 }  // namespace
 
 PgmImage ReadPgm(std::istream& in, const std::string& source, long long max_cells) {
@@ -67,31 +100,24 @@ PgmImage ReadPgm(std::istream& in, const std::string& source, long long max_cell
   bool binary = magic[1] == '5';
   PgmImage image;
   long long w = header.Number("width"), h = header.Number("height");
-  long long maxval = header.Number("maxval");
   if (w <= 0 || h <= 0) header.Fail("image size must be positive");
-  if (w * h > max_cells) {
+  if (!WithinCellLimit(w, h, max_cells)) {
     header.Fail("image of " + std::to_string(w) + "x" + std::to_string(h) +
-                " pixels exceeds the limit of " + std::to_string(max_cells) + " cells");
+                " pixels exceeds the limit of " + std::to_string(max_cells) +
+                " cells (--max-cells)");
   }
+  long long maxval = header.Number("maxval");
   if (maxval <= 0 || maxval > 255) header.Fail("maxval must be 1..255 (16-bit PGM unsupported)");
   image.width = static_cast<int>(w);
   image.height = static_cast<int>(h);
   image.maxval = static_cast<int>(maxval);
-  image.pixels.resize(static_cast<size_t>(w * h));
+  const auto count = static_cast<size_t>(w) * static_cast<size_t>(h);
   if (binary) {
     int sep = in.get();  // exactly one white-space byte ends the header
     if (sep == EOF || !std::isspace(sep)) header.Fail("truncated header after maxval");
-    in.read(reinterpret_cast<char*>(image.pixels.data()), w * h);
-    if (in.gcount() != w * h) {
-      header.Fail("truncated pixel data: expected " + std::to_string(w * h) + " bytes, got " +
-                  std::to_string(in.gcount()));
-    }
+    ReadBinaryPixels(in, count, header, &image.pixels);
   } else {
-    for (auto& p : image.pixels) {
-      long long v = header.Number("pixel value");
-      if (v > maxval) header.Fail("pixel value " + std::to_string(v) + " exceeds maxval");
-      p = static_cast<uint8_t>(v);
-    }
+    ReadAsciiPixels(count, maxval, header, &image.pixels);
   }
   if (image.maxval != 255) {  // rescale to 0..255 so thresholds read the same everywhere
     for (auto& p : image.pixels)
