@@ -28,11 +28,12 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", output, "Obstacle CSV to write; - for stdout")
       ->capture_default_str();
   options.Register(app);
+  tool.AddMapLimit();
 
   return tool.Run(argc, argv, [&] {
     auto started = std::chrono::steady_clock::now();
     options.Validate();
-    autonav::grid::Map map = autonav::io::ReadMap(map_path);
+    autonav::grid::Map map = autonav::io::ReadMap(map_path, tool.max_cells());
     autonav::analyze::AnalyzeResult result = autonav::analyze::Analyze(map, options, map_path);
     autonav::io::OutputFile out(output);
     autonav::io::WriteObstacles(out.stream(), result.obstacles);

@@ -34,12 +34,13 @@ int main(int argc, char** argv) {
   app.add_option("--unknown", unknown, "How unknown cells count: obstacle or free")
       ->capture_default_str()
       ->check(CLI::IsMember({"obstacle", "free"}));
+  tool.AddMapLimit();
 
   return tool.Run(argc, argv, [&] {
     if (!start_text.empty()) options.start = autonav::app::ParsePoint(start_text, "--start");
     if (!goal_text.empty()) options.goal = autonav::app::ParsePoint(goal_text, "--goal");
     options.unknown_blocks = unknown == "obstacle";
-    autonav::grid::Map map = autonav::io::ReadMap(map_path);
+    autonav::grid::Map map = autonav::io::ReadMap(map_path, tool.max_cells());
     autonav::core::Plan plan = autonav::io::ReadPlanFile(plan_path);
     auto result = autonav::check::CheckPlan(map, plan, options);
 

@@ -62,8 +62,8 @@ ExitCode Trajectory(const autonav::app::Tool& tool, Flags& f) {
 
 ExitCode Map(const autonav::app::Tool& tool, Flags& f) {
   f.map_flags.Finish();
-  autonav::grid::Map estimate = io::ReadMap(f.estimate);
-  autonav::grid::Map truth = io::ReadMap(f.truth);
+  autonav::grid::Map estimate = io::ReadMap(f.estimate, tool.max_cells());
+  autonav::grid::Map truth = io::ReadMap(f.truth, tool.max_cells());
   Report(tool, eval::MapStats(eval::EvaluateMap(estimate, truth, f.map, {f.estimate, f.truth})));
   return ExitCode::kSuccess;
 }
@@ -123,6 +123,7 @@ int main(int argc, char** argv) {
   map->add_option("estimate", f.estimate, "Estimated map YAML (or MovingAI .map)")->required();
   map->add_option("truth", f.truth, "True world map YAML (or MovingAI .map)")->required();
   f.map_flags.Register(map, &f.map);
+  tool.AddMapLimit(map);
 
   CLI::App* scans = app.add_subcommand(
       "scans",

@@ -85,10 +85,11 @@ int main(int argc, char** argv) {
   app.add_option("--particles-every", particles_every, "Every N-th scan's cloud")
       ->check(CLI::NonNegativeNumber);
   flags.Register(&app, &options);
+  tool.AddMapLimit();
 
   return tool.Run(argc, argv, [&] {
     flags.Finish();
-    autonav::grid::Map map = io::ReadMap(map_path);
+    autonav::grid::Map map = io::ReadMap(map_path, tool.max_cells());
     io::CarmenLogInput in(log_path);
     io::CarmenLogReader reader(in.stream(), in.name());
     const bool default_clouds = particles_at.empty() && particles_every <= 0;

@@ -108,7 +108,7 @@ ExitCode RunScenario(const autonav::app::Tool& tool, const Flags& f) {
   autonav::plan::ConfigurePlanner(options.algo, options.params);  // fail before reading
   autonav::io::Scenario scenario = autonav::io::ReadMovingAiScenFile(f.scen_path);
   std::string map_path = autonav::io::ScenarioMapPath(f.scen_path, scenario);
-  autonav::grid::Map map = autonav::io::ReadMap(map_path);
+  autonav::grid::Map map = autonav::io::ReadMap(map_path, tool.max_cells());
   auto report = autonav::plan::RunScenario(options, scenario, map, map_path);
   if (!f.per_query_path.empty()) {
     autonav::io::OutputFile out(f.per_query_path);
@@ -153,7 +153,7 @@ ExitCode RunSmt(const autonav::app::Tool& tool, Flags& f) {
                      o.solver);
   }
   o.map_name = f.map_path;
-  autonav::grid::Map map = autonav::io::ReadMap(f.map_path);
+  autonav::grid::Map map = autonav::io::ReadMap(f.map_path, tool.max_cells());
   auto t0 = std::chrono::steady_clock::now();
   planner.SetMap(map, f.options.grid.inflate, f.options.grid.unknown_blocks);
   double build_us =
@@ -229,7 +229,7 @@ ExitCode RunQuery(const autonav::app::Tool& tool, Flags& f) {
   if (f.map_path.empty() && !planner->uses_obstacles()) throw UsageError("a MAP is required");
   std::optional<autonav::grid::Map> map;
   std::optional<autonav::core::Obstacles> obstacles;
-  if (!f.map_path.empty()) map = autonav::io::ReadMap(f.map_path);
+  if (!f.map_path.empty()) map = autonav::io::ReadMap(f.map_path, tool.max_cells());
   if (!f.obstacles_path.empty()) obstacles = autonav::io::ReadObstaclesFile(f.obstacles_path);
   autonav::plan::Inputs inputs{map ? &*map : nullptr, obstacles ? &*obstacles : nullptr};
   autonav::plan::RunResult run = autonav::plan::Run(f.options, inputs);
@@ -280,6 +280,7 @@ int main(int argc, char** argv) {
       "smt: the solver answered unknown, timed out or crashed");
   Flags flags;
   flags.Register(tool.app());
+  tool.AddMapLimit();
   return tool.Run(argc, argv, [&] {
     return flags.scen_path.empty() ? RunQuery(tool, flags) : RunScenario(tool, flags);
   });

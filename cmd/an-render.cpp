@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
                  "Particle CSV (t,x,y,theta,weight, an-localize --particles-out): every cloud");
   app.add_option("-o,--output", output, "PNG to write; - for stdout")->required();
   options.Register(app);
+  tool.AddMapLimit();
 
   return tool.Run(argc, argv, [&] {
     // Check every plan's colour before reading any file.
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
     std::vector<autonav::render::PlanSpec> trajectory_specs;
     for (size_t k = 0; k < trajectory_texts.size(); ++k)
       trajectory_specs.push_back(TrajectorySpec(trajectory_texts[k], static_cast<int>(k)));
-    autonav::grid::Map map = autonav::io::ReadMap(map_path);
+    autonav::grid::Map map = autonav::io::ReadMap(map_path, tool.max_cells());
     std::optional<autonav::core::Obstacles> obstacles;
     if (!obstacles_path.empty()) obstacles = autonav::io::ReadObstaclesFile(obstacles_path);
     autonav::render::Scene scene;

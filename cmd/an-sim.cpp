@@ -61,7 +61,7 @@ ExitCode Explore(const autonav::app::Tool& tool, Flags& f) {
   sim::ExploreOptions& o = f.explore;
   o.params = autonav::app::ParamPairs(f.params);
   const autonav::core::Pose2 start = sim::ParsePose(f.start, "--start");
-  autonav::grid::Map world = io::ReadMap(f.world);
+  autonav::grid::Map world = io::ReadMap(f.world, tool.max_cells());
   o.header = "an-sim explore: world=" + f.world + " start=" + f.start + " policy=" + o.policy +
              " " + f.explore_sim.Describe() + " (poses are odometry only, never the truth)";
   o.progress = Progress(tool, 100, "% seen");
@@ -92,7 +92,7 @@ ExitCode Explore(const autonav::app::Tool& tool, Flags& f) {
 
 ExitCode Follow(const autonav::app::Tool& tool, Flags& f) {
   sim::FollowOptions& o = f.follow;
-  autonav::grid::Map world = io::ReadMap(f.world);
+  autonav::grid::Map world = io::ReadMap(f.world, tool.max_cells());
   autonav::core::Plan plan = io::ReadPlanFile(f.plan);
   o.plan_name = f.plan == "-" ? "<stdin>" : f.plan;
   const autonav::core::Pose2 start =
@@ -176,6 +176,7 @@ int main(int argc, char** argv) {
   explore->add_option("--start", f.start, "Start pose X,Y,THETA (m, rad)")->required();
   sim::RegisterExploreFlags(explore, &f.explore, &f.params);
   f.explore_sim.Register(explore, &f.explore.sim);
+  tool.AddMapLimit(explore);
 
   CLI::App* follow = Subcommand(app, "follow", "Drive a plan with pure pursuit", f);
   follow->add_option("world", f.world, "World map YAML (or MovingAI .map)")->required();
@@ -183,6 +184,7 @@ int main(int argc, char** argv) {
   follow->add_option("--start", f.start, "Start pose X,Y,THETA (default: the plan's start)");
   sim::RegisterFollowFlags(follow, &f.follow);
   f.follow_sim.Register(follow, &f.follow.sim);
+  tool.AddMapLimit(follow);
 
   CLI::App* corrupt = Subcommand(app, "corrupt", "Replace a log's reference poses by odometry", f);
   corrupt->add_option("log", f.log, "CARMEN log (plain or .gz); - for stdin")->required();

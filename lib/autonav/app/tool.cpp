@@ -27,6 +27,14 @@ Tool::Tool(std::string name, std::string description, std::string examples, std:
   app_.footer(footer);
 }
 
+void Tool::AddMapLimit(CLI::App* app) {
+  (app != nullptr ? app : &app_)
+      ->add_option("--max-cells", max_cells_,
+                   "Refuse maps of more cells than this (before reading their pixels)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
 int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body) {
   try {
     app_.parse(argc, argv);

@@ -13,6 +13,7 @@
 #include "autonav/core/geometry.h"
 #include "autonav/core/stats.h"
 #include "autonav/io/files.h"
+#include "autonav/io/grid_limit.h"
 
 namespace autonav::app {
 
@@ -29,6 +30,12 @@ class Tool {
   const std::string& name() const { return name_; }
   bool quiet() const { return quiet_; }
   bool verbose() const { return verbose_; }
+
+  // Registers --max-cells on `app` (the tool's own by default; a subcommand that reads maps):
+  // the largest map, in cells, that the tool reads. A map whose header promises more is
+  // refused before anything is allocated. Pass max_cells() to io::ReadMap.
+  void AddMapLimit(CLI::App* app = nullptr);
+  long long max_cells() const { return max_cells_; }
 
   // Parses argv, runs `body`, and returns the process exit status.
   int Run(int argc, char** argv, const std::function<core::ExitCode()>& body);
@@ -54,6 +61,7 @@ class Tool {
   std::optional<io::OutputFile> stats_out_;
   mutable std::string stats_json_;  // WriteStats is a report on a const Tool
   mutable bool stats_written_ = false;
+  long long max_cells_ = io::kDefaultMaxCells;
 };
 
 // `message` as one printable line: control characters (a CR or NUL quoted from a bad file)
