@@ -674,7 +674,13 @@ PlanResult SmtPlanner::Solve(const Query& query) {
   eo.inflate = inflate_;
   eo.margin = o.margin;
   eo.encoding = o.encoding;
-  inflated_ = smt::MakeProblem(eo, obstacles_, source_, false).inflated;
+  smt::Problem whole = smt::MakeProblem(eo, obstacles_, source_, false);
+  inflated_ = whole.inflated;
+  // The goal may lie far further than L-inf behind walls: the geodesic bound is often higher.
+  report_.linf_bound = report_.lower_bound;
+  if (std::optional<int> g = smt::GeodesicStepBound(whole)) {
+    report_.lower_bound = std::max(report_.lower_bound, *g);
+  }
   smt::MakeSolver(o.solver);  // a malformed command fails before any file is written
   if (!o.keep_formulas.empty()) {
     std::error_code ec;
@@ -801,6 +807,7 @@ void AddSmtStats(const SmtReport& r, core::Stats* stats) {
   stats->Set("smt_queries", static_cast<long long>(r.queries.size()));
   stats->Set("smt_obstacles", static_cast<long long>(r.obstacles));
   stats->Set("smt_lower_bound", static_cast<long long>(r.lower_bound));
+  stats->Set("smt_linf_bound", static_cast<long long>(r.linf_bound));
   stats->Set("smt_steps", static_cast<long long>(r.steps));
   stats->Set("smt_minimal", r.minimal);
   stats->Set("smt_optimized", r.optimized);

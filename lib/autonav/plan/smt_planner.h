@@ -63,7 +63,8 @@ struct SmtQuery {
 struct SmtReport {
   std::vector<SmtQuery> queries;
   int obstacles = 0;     // rectangles of the map (an-analyze --method cover)
-  int lower_bound = 0;   // the smallest M with M * max_step > L-inf(start, goal)
+  int linf_bound = 0;    // the smallest M with M * max_step > L-inf(start, goal)
+  int lower_bound = 0;   // the larger of linf_bound and smt::GeodesicStepBound
   int steps = -1;        // M of the plan; -1 when there is none
   bool minimal = false;  // M - 1 moves have no plan: unsat was proved or M is the lower bound
   int rounds = 0;        // lazy rounds at the final M

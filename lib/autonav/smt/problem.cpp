@@ -24,8 +24,8 @@ constexpr double kReachSlack = 1e-6;
 constexpr int kMaxSteps = 100000;
 // Geodesic pruning's limits: beyond them, the reachable boxes alone.
 constexpr long long kMaxGeodesicPairs = 20000000;
-// Cells times steps (each step sums the grid twice): coarser cells beyond that.
-constexpr double kMaxGeodesicWork = 4e7;
+// The geodesic grid's cells: coarser cells beyond that.
+constexpr double kMaxGeodesicCells = 4e7;
 
 double Snap(double v) {
   double d = v;
@@ -198,77 +198,73 @@ class ReachGrid {
   std::vector<char> blocked_;
 };
 
-// Prefix sums of a cell set, for "does the set meet this block of cells" in O(1).
-class CellCounts {
- public:
-  CellCounts(const ReachGrid& g, const std::vector<int>& dist, int limit, const core::Rect& within)
-      : nx_(g.nx()), sum_(static_cast<size_t>(g.nx() + 1) * (g.ny() + 1), 0) {
-    auto [i0, i1] = g.XRange(within.xmin, within.xmax);
-    auto [j0, j1] = g.YRange(within.ymin, within.ymax);
-    for (int j = 0; j < g.ny(); ++j) {
-      for (int i = 0; i < nx_; ++i) {
-        bool in = i >= i0 && i <= i1 && j >= j0 && j <= j1 && dist[g.Index(i, j)] <= limit;
-        At(i + 1, j + 1) = At(i, j + 1) + At(i + 1, j) - At(i, j) + (in ? 1 : 0);
-      }
+// The geodesic grid's cell side: small enough for an inflated obstacle (at least 2 clearances
+// wide) to hold 2 whole cells, at most V / 8, and coarser when the grid would exceed
+// kMaxGeodesicCells.
+double GeodesicCell(const Problem& p) {
+  const EncodeOptions& o = p.options;
+  const core::Rect& w = p.waypoint_bounds;
+  double h = std::min(o.max_step / 8, std::max(p.clearance() / 2, o.max_step / 64));
+  return std::max(h, std::sqrt(w.Width() * w.Height() / kMaxGeodesicCells));
+}
+
+// The most BFS moves the cell of a way-point `steps` moves from the start (or goal) can be away
+// from it (smt/encodings.md): a path of L-inf length l through free space joins its end cells by
+// at most floor(l / h) + 1 moves between unblocked cells, and `steps` moves have l < steps * V.
+// One more move absorbs the rounding of steps * V / h.
+int StepLimit(long long steps, double max_step, double h) {
+  double cells = std::floor(static_cast<double>(steps) * max_step / h + 1e-9) + 2;
+  return static_cast<int>(std::min(cells, static_cast<double>(ReachGrid::kFar - 1)));
+}
+
+// For each inflated obstacle, the least BFS distance of a cell that meets the obstacle widened by
+// V: a way-point whose segment can touch the obstacle lies in such a cell.
+std::vector<int> NearestDistances(const Problem& p, const ReachGrid& grid,
+                                  const std::vector<int>& dist) {
+  double v = p.options.max_step + kReachSlack;
+  std::vector<int> nearest(p.inflated.size(), ReachGrid::kFar);
+  for (size_t k = 0; k < p.inflated.size(); ++k) {
+    const core::Rect& b = p.inflated[k];
+    auto [i0, i1] = grid.XRange(b.xmin - v, b.xmax + v);
+    auto [j0, j1] = grid.YRange(b.ymin - v, b.ymax + v);
+    int least = ReachGrid::kFar;
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) least = std::min(least, dist[grid.Index(i, j)]);
     }
+    nearest[k] = least;
   }
-  bool Any(std::pair<int, int> xs, std::pair<int, int> ys) const {
-    if (xs.first > xs.second || ys.first > ys.second) return false;
-    return At(xs.second + 1, ys.second + 1) - At(xs.first, ys.second + 1) -
-               At(xs.second + 1, ys.first) + At(xs.first, ys.first) >
-           0;
-  }
+  return nearest;
+}
 
- private:
-  int& At(int i, int j) { return sum_[static_cast<size_t>(j) * (nx_ + 1) + i]; }
-  int At(int i, int j) const { return sum_[static_cast<size_t>(j) * (nx_ + 1) + i]; }
-  int nx_;
-  std::vector<int> sum_;
-};
-
-// Geodesic pruning (smt/encodings.md): for t < split, obstacle k keeps its pair when a cell that
-// way-point t can reach from the start (BFS distance <= t * r, inside R_t) lies within V of k's
-// part of the segment's box; for t >= split the same with way-point t + 1 and the goal. `split`
-// is chosen to keep the fewest pairs. Returns false (no change) when the grid would be too large.
+// Geodesic pruning (smt/encodings.md): for t < split, obstacle k keeps its pair when a cell near
+// it (NearestDistances) lies within StepLimit(t) of the start; for t >= split the same with
+// way-point t + 1 and StepLimit(M - t - 1) from the goal. `split` is chosen to keep the fewest
+// pairs. Returns false (no change) when there would be too many pairs to test.
 bool GeodesicPairs(Problem* p, const std::vector<std::optional<core::Rect>>& reach) {
   const EncodeOptions& o = p->options;
-  const core::Rect& w = p->waypoint_bounds;
   const int m = o.steps;
   const int n = p->obstacle_count;
   if (1LL * m * n > kMaxGeodesicPairs) return false;
-  // Cells small enough for an inflated obstacle (at least 2 clearances wide) to hold 2 whole cells,
-  // at most V / 8, and coarser when the grid times the steps exceeds kMaxGeodesicWork.
-  double h = std::min(o.max_step / 8, std::max(p->clearance() / 2, o.max_step / 64));
-  h = std::max(h, std::sqrt(w.Width() * w.Height() * std::max(m, 1) / kMaxGeodesicWork));
+  double h = GeodesicCell(*p);
   ReachGrid grid(*p, h);
-  // Cells of two points less than V apart differ by at most floor(V / h) + 1 along each axis; a
-  // segment between them passes through unblocked cells only and, as an 8-connected path, needs
-  // at most that many moves plus one, plus one at each end for the other cells holding an end
-  // point.
-  const int r = static_cast<int>(std::floor(o.max_step / h)) + 4;
-  std::vector<int> from_start = grid.Distances(o.start);
-  std::vector<int> from_goal = grid.Distances(o.goal);
+  std::vector<int> from_start = NearestDistances(*p, grid, grid.Distances(o.start));
+  std::vector<int> from_goal = NearestDistances(*p, grid, grid.Distances(o.goal));
   std::vector<std::vector<char>> forward(m), backward(m);
   std::vector<long long> fcount(m, 0), bcount(m, 0);
-  double v = o.max_step + kReachSlack;
   for (int t = 0; t < m; ++t) {
     forward[t].assign(n, 0);
     backward[t].assign(n, 0);
     if (!reach[t] || !reach[t + 1]) continue;
     core::Rect hull = reach[t]->Union(*reach[t + 1]);
-    long long lf = std::min<long long>(1LL * t * r, ReachGrid::kFar - 1);
-    long long lb = std::min<long long>(1LL * (m - t - 1) * r, ReachGrid::kFar - 1);
-    CellCounts fc(grid, from_start, static_cast<int>(lf), *reach[t]);
-    CellCounts bc(grid, from_goal, static_cast<int>(lb), *reach[t + 1]);
+    int lf = StepLimit(t, o.max_step, h);
+    int lb = StepLimit(m - t - 1, o.max_step, h);
     for (int k = 0; k < n; ++k) {
       const core::Rect& b = p->inflated[k];
-      core::Rect q{std::max(b.xmin, hull.xmin), std::max(b.ymin, hull.ymin),
-                   std::min(b.xmax, hull.xmax), std::min(b.ymax, hull.ymax)};
-      if (q.xmin > q.xmax || q.ymin > q.ymax) continue;
-      auto xs = grid.XRange(q.xmin - v, q.xmax + v);
-      auto ys = grid.YRange(q.ymin - v, q.ymax + v);
-      if (fc.Any(xs, ys)) forward[t][k] = 1, ++fcount[t];
-      if (bc.Any(xs, ys)) backward[t][k] = 1, ++bcount[t];
+      if (b.xmin > hull.xmax || hull.xmin > b.xmax || b.ymin > hull.ymax || hull.ymin > b.ymax) {
+        continue;
+      }
+      if (from_start[k] <= lf) forward[t][k] = 1, ++fcount[t];
+      if (from_goal[k] <= lb) backward[t][k] = 1, ++bcount[t];
     }
   }
   // split = the number of forward steps; keep sum(fcount[< split]) + sum(bcount[>= split]) least.
@@ -363,6 +359,25 @@ Problem MakeProblem(const EncodeOptions& options, const core::Obstacles& obstacl
   p.trivially_infeasible = linf >= options.steps * options.max_step;
   ComputePairs(&p, prune);
   return p;
+}
+
+std::optional<int> GeodesicStepBound(const Problem& p) {
+  const EncodeOptions& o = p.options;
+  double h = GeodesicCell(p);
+  ReachGrid grid(p, h);
+  std::vector<int> dist = grid.Distances(o.start);
+  auto [i0, i1] = grid.XRange(o.goal.x, o.goal.x);
+  auto [j0, j1] = grid.YRange(o.goal.y, o.goal.y);
+  int g = ReachGrid::kFar;
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) g = std::min(g, dist[grid.Index(i, j)]);
+  }
+  if (g == ReachGrid::kFar) return std::nullopt;
+  // The least M with StepLimit(M) >= g, searched upwards from the bound's closed form.
+  long long m = std::max(1LL, static_cast<long long>(std::floor((g - 2) * h / o.max_step)));
+  while (m > 1 && StepLimit(m - 1, o.max_step, h) >= g) --m;
+  while (StepLimit(m, o.max_step, h) < g) ++m;
+  return static_cast<int>(std::min<long long>(m, kMaxSteps));
 }
 
 std::optional<core::Rect> ReachableBox(const Problem& p, int t) {

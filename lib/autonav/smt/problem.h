@@ -74,6 +74,12 @@ Problem MakeProblem(const EncodeOptions& options, const core::Obstacles& obstacl
 // way-point bounds, widened by 1e-6 m against rounding; nullopt when empty.
 std::optional<core::Rect> ReachableBox(const Problem& problem, int t);
 
+// The fewest moves a plan of the query can have, by the geodesic argument of smt/encodings.md:
+// the goal's cell is g BFS moves from the start's through cells that are not wholly inside an
+// inflated obstacle, and M moves cover at most M * V / h + 2 of them. nullopt when no such path of
+// cells joins them: then no M has a plan. `problem.options.steps` plays no part.
+std::optional<int> GeodesicStepBound(const Problem& problem);
+
 // The decimal grid of the derived constants: the largest grid value <= v, the smallest >= v,
 // except that a grid value within 1e-12 (relative) of v counts as v. Values beyond 1e6 stay.
 double SnapDown(double v);

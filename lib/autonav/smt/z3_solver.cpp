@@ -23,6 +23,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "autonav/smt/objective.h"
@@ -109,29 +110,41 @@ std::string LogicOf(const std::string& text) {
 // While alive, makes z3's solver factory use the tactic that the z3 executable uses for
 // `logic` (mk_tactic_for_logic in z3 4.8.12), with the logic set, instead of the logic-less
 // default. Only the logics autonav writes, each checked against the executable.
+//
+// With `simplex`, a QF_LRA satisfiability query also gets z3's older simplex-based arithmetic
+// solver (smt.arith.solver=2): on an-encode's face formulas it is 2-4x faster than 4.8.12's
+// default (smt/encodings.md, "Solver configuration"), so the built-in z3 answers as
+// `z3 smt.arith.solver=2 FILE` does. Optimisation queries keep the default.
 class LogicTactic {
  public:
-  explicit LogicTactic(const std::string& logic) {
+  LogicTactic(const std::string& logic, bool simplex) {
     static const std::map<std::string, std::string> kTactics = {
         {"QF_LRA", "qflra"}, {"QF_NRA", "qfnra"}, {"QF_LIA", "qflia"}, {"QF_NIA", "qfnia"}};
     auto it = kTactics.find(logic);
     if (it == kTactics.end()) return;
-    Z3_string old = nullptr;
-    if (Z3_global_param_get(kParam, &old) && old) previous_ = old;
-    std::string tactic = "(using-params " + it->second + " :logic " + logic + ")";
-    Z3_global_param_set(kParam, tactic.c_str());
-    set_ = true;
+    Set(kTacticParam, "(using-params " + it->second + " :logic " + logic + ")");
+    if (logic == "QF_LRA" && simplex) Set(kArithParam, "2");
   }
   ~LogicTactic() {
-    if (set_) Z3_global_param_set(kParam, previous_.c_str());
+    for (auto it = previous_.rbegin(); it != previous_.rend(); ++it) {
+      Z3_global_param_set(it->first.c_str(), it->second.c_str());
+    }
   }
   LogicTactic(const LogicTactic&) = delete;
   LogicTactic& operator=(const LogicTactic&) = delete;
 
  private:
-  static constexpr const char* kParam = "tactic.default_tactic";
-  std::string previous_;
-  bool set_ = false;
+  void Set(const char* name, const std::string& value) {
+    Z3_string old = nullptr;
+    std::string before = Z3_global_param_get(name, &old) && old ? old : "";
+    if (before.empty() && std::string(name) == kArithParam) before = "6";  // 4.8.12's default
+    previous_.emplace_back(name, before);
+    Z3_global_param_set(name, value.c_str());
+  }
+
+  static constexpr const char* kTacticParam = "tactic.default_tactic";
+  static constexpr const char* kArithParam = "smt.arith.solver";
+  std::vector<std::pair<std::string, std::string>> previous_;
 };
 
 // z3's global parameters are process-wide: one built-in run at a time.
@@ -193,7 +206,7 @@ class BuiltinZ3 : public Solver {
     SolverRun run;
     auto start = std::chrono::steady_clock::now();
     std::lock_guard<std::mutex> lock(RunMutex());
-    LogicTactic logic_tactic(LogicOf(text));
+    LogicTactic logic_tactic(LogicOf(text), !HasObjective(text));
     Z3Context context;
     Watchdog watchdog(context.get(), timeout);
     if (HasObjective(text)) {
