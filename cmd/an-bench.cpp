@@ -28,6 +28,9 @@ ExitCode Jobs(const autonav::app::Tool& tool, const Flags& f) {
   io::OutputFile out(f.output);
   for (const bench::Job& job : jobs) out.stream() << bench::JobLine(job, f.jobs.exe) << "\n";
   out.Commit();
+  autonav::core::Stats stats;
+  stats.Set("jobs", static_cast<long long>(jobs.size()));
+  tool.WriteStats(stats);
   tool.Info(std::to_string(jobs.size()) + " jobs -> " + f.output);
   return ExitCode::kSuccess;
 }
@@ -38,6 +41,9 @@ ExitCode Run(const autonav::app::Tool& tool, const Flags& f) {
   io::OutputFile out(f.output);
   out.stream() << bench::FormatResultRow(outcome.row) << "\n";
   out.Commit();
+  autonav::core::Stats stats;
+  bench::AddRowStats(outcome.row, &stats);
+  tool.WriteStats(stats);
   if (!outcome.note.empty()) {
     tool.Warn(job.map + " query " + job.query + " " + job.algo + ": " + outcome.row.status + ": " +
               outcome.note);
@@ -50,6 +56,9 @@ ExitCode Merge(const autonav::app::Tool& tool, const Flags& f) {
   io::OutputFile out(f.output);
   bench::WriteResults(out.stream(), rows);
   out.Commit();
+  autonav::core::Stats stats;
+  stats.Set("rows", static_cast<long long>(rows.size()));
+  tool.WriteStats(stats);
   tool.Info(std::to_string(rows.size()) + " rows from " + std::to_string(f.inputs.size()) +
             (f.inputs.size() == 1 ? " file" : " files") + " -> " + f.output);
   return ExitCode::kSuccess;

@@ -2,6 +2,7 @@
 // an-check: judges a plan against the occupancy grid itself.
 #include <optional>
 
+#include "autonav/app/checks.h"
 #include "autonav/app/tool.h"
 #include "autonav/check/plan_checker.h"
 #include "autonav/core/format.h"
@@ -25,12 +26,12 @@ int main(int argc, char** argv) {
   app.add_option("plan", plan_path, "Plan CSV (i,x,y); - for stdin")->required();
   app.add_option("--inflate", options.inflate, "Robot radius in metres")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
   app.add_option("--start", start_text, "Required first way-point X,Y");
   app.add_option("--goal", goal_text, "Required last way-point X,Y");
   app.add_option("--tolerance", options.tolerance, "Start/goal tolerance in metres")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
   app.add_option("--unknown", unknown, "How unknown cells count: obstacle or free")
       ->capture_default_str()
       ->check(CLI::IsMember({"obstacle", "free"}));

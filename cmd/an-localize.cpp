@@ -6,6 +6,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "autonav/app/checks.h"
 #include "autonav/app/tool.h"
 #include "autonav/core/format.h"
 #include "autonav/io/carmen_log.h"
@@ -83,7 +84,7 @@ int main(int argc, char** argv) {
   app.add_option("--particles-at", particles_at, "Times T1,T2,...: the first scan at or after each")
       ->delimiter(',');
   app.add_option("--particles-every", particles_every, "Every N-th scan's cloud")
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
   flags.Register(&app, &options);
   tool.AddMapLimit();
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "autonav/app/checks.h"
 #include "autonav/app/tool.h"
 #include "autonav/core/format.h"
 #include "autonav/io/files.h"
@@ -50,10 +51,10 @@ struct Flags {
         ->check(CLI::IsMember({4, 8}));
     app.add_option("--inflate", options.grid.inflate, "Robot radius in metres")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(autonav::app::AtLeast(0));
     app.add_option("--cell", options.grid.cell, "Map cells per node side (K x K blocks)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(autonav::app::AtLeast(1));
     app.add_option("--unknown", unknown, "How unknown cells count: obstacle or free")
         ->capture_default_str()
         ->check(CLI::IsMember({"obstacle", "free"}));
@@ -64,7 +65,7 @@ struct Flags {
     app.add_option("--per-query", per_query_path, "With --scen: per-query CSV report");
     app.add_option("--tolerance", tolerance, "With --scen: optimum tolerance")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(autonav::app::AtLeast(0));
     app.add_option("--steps", steps,
                    "smt: moves M, or auto for the smallest M with a plan (default auto)");
     app.add_option("--max-step", smt.max_step, "smt: each move is shorter than this per axis (m)");
@@ -73,7 +74,7 @@ struct Flags {
         ->capture_default_str();
     app.add_option("--timeout", smt.timeout, "smt: seconds per solver query; 0 for none")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(autonav::app::AtLeast(0));
     app.add_option("--keep-formulas", smt.keep_formulas,
                    "smt: write every formula and response tried into this directory");
     app.add_option("--objective", smt.objective,

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "autonav/app/checks.h"
 #include "autonav/app/tool.h"
 #include "autonav/core/format.h"
 #include "autonav/io/files.h"
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
   app.add_option("--poses", f.poses, "Trajectory CSV of known robot poses: map with them, no SLAM");
   app.add_option("--max-dt", f.max_dt, "With --poses: largest scan-to-pose time difference, s")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
   app.add_option("--param", f.params,
                  "Tuning parameter NAME=VALUE (repeatable):" + autonav::slam::SlamParamHelp());
 

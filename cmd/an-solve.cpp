@@ -4,6 +4,7 @@
 #include <optional>
 #include <sstream>
 
+#include "autonav/app/checks.h"
 #include "autonav/app/tool.h"
 #include "autonav/core/format.h"
 #include "autonav/io/files.h"
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
                  "or unsat answer wins and the others are stopped");
   app.add_option("--timeout", options.timeout, "Time limit in seconds; 0 for none")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
 
   return tool.Run(argc, argv, [&] {
     std::string text = autonav::io::ReadAll(formula_path);

@@ -251,6 +251,12 @@ TEST(BenchRowTest, RowsRoundTripAndHeadersAreSkipped) {
   std::istringstream bad_number(std::string(line).replace(line.find("5.5"), 3, "x"));
   EXPECT_EQ(ErrorOf([&] { ReadResults(bad_number, "r.csv"); }),
             "r.csv:1: length: expected a number, got 'x'");
+  std::istringstream repeat_0(std::string(line).replace(line.find(",2,"), 3, ",0,"));
+  EXPECT_EQ(ErrorOf([&] { ReadResults(repeat_0, "r.csv"); }),
+            "r.csv:1: repeat: expected a number from 1 to 1000000000, got '0'");
+  std::istringstream negative(std::string(line).replace(line.find(",42,"), 4, ",-1,"));
+  EXPECT_EQ(ErrorOf([&] { ReadResults(negative, "r.csv"); }),
+            "r.csv:1: expanded: expected a number from 0 up, got '-1'");
 }
 
 ResultRow Row(std::string planner, std::string query, std::string status, double length,

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "autonav/app/checks.h"
 #include "autonav/bench/queries.h"
 #include "autonav/bench/result_row.h"
 #include "autonav/core/error.h"
@@ -59,13 +60,13 @@ void JobsOptions::Register(CLI::App* app) {
   app->add_option("--pairs", pairs, "Pairs file: name map start goal steps max_step inflate");
   app->add_option("--map", maps, "Map of the --random queries (repeatable)");
   app->add_option("--random", random, "Random connected queries per --map")
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
   app->add_option("--seed", seed, "Seed of the --random queries")->capture_default_str();
   app->add_option("--inflate", inflate, "Robot radius of the --random queries, m")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
   app->add_option("--max-step", max_step, "smt: move limit per axis (m) of scen/random queries")
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
   app->add_option(
          "--algo", algos,
          "Planners, comma-separated: " +
@@ -80,7 +81,7 @@ void JobsOptions::Register(CLI::App* app) {
   app->add_option("--param", params, "ALGO:KEY=VALUE, a planner parameter (repeatable)");
   app->add_option("--repeat", repeat, "Jobs per (query, planner), for timing")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(autonav::app::AtLeast(1));
   app->add_flag("--no-time", no_time, "Jobs leave time and memory empty (deterministic rows)");
   app->add_flag("--absolute", absolute, "Write absolute map paths");
   app->add_option("--exe", exe, "Command that starts each job line")->capture_default_str();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <istream>
 #include <ostream>
+#include <utility>
 
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
@@ -33,23 +34,27 @@ class RowParser {
   [[noreturn]] void Fail(const std::string& what) const {
     throw core::InputError(source_, line_, what);
   }
-  double Number(int k) const {
+  // The field as a number in [min, max]: every column but the coordinates is >= 0.
+  double Number(int k, double min = -HUGE_VAL, double max = HUGE_VAL) const {
     double v;
     if (!core::ParseDouble(f_[k], &v)) Fail(Name(k) + ": expected a number, got '" + f_[k] + "'");
+    if (v < min || v > max) {
+      Fail(Name(k) + ": expected a number from " + core::FormatFixed(min) +
+           (max < HUGE_VAL ? " to " + core::FormatFixed(max) : " up") + ", got '" + f_[k] + "'");
+    }
     return v;
   }
   std::optional<double> MaybeNumber(int k) const {
-    return f_[k].empty() ? std::nullopt : std::optional<double>(Number(k));
+    return f_[k].empty() ? std::nullopt : std::optional<double>(Number(k, 0));
   }
-  long long Integer(int k) const {
-    double v = Number(k);
-    if (v != std::floor(v) || std::fabs(v) > 9e15) {
+  long long Integer(int k, double min, double max = HUGE_VAL) const {
+    double v = Number(k, min, max);
+    if (v != std::floor(v) || v > 9e15)
       Fail(Name(k) + ": expected a whole number, got '" + f_[k] + "'");
-    }
     return static_cast<long long>(v);
   }
   std::optional<long long> MaybeInteger(int k) const {
-    return f_[k].empty() ? std::nullopt : std::optional<long long>(Integer(k));
+    return f_[k].empty() ? std::nullopt : std::optional<long long>(Integer(k, 0));
   }
 
  private:
@@ -69,7 +74,7 @@ ResultRow ParseRow(const std::vector<std::string>& f, const std::string& source,
   r.map = f[0];
   r.query = f[1];
   r.planner = f[2];
-  r.repeat = static_cast<int>(p.Integer(3));
+  r.repeat = static_cast<int>(p.Integer(3, 1, 1e9));
   r.start = {p.Number(4), p.Number(5)};
   r.goal = {p.Number(6), p.Number(7)};
   r.status = f[8];
@@ -141,6 +146,21 @@ std::vector<ResultRow> ReadResultFiles(const std::vector<std::string>& paths) {
     for (ResultRow& r : ReadResults(in.stream(), p)) rows.push_back(std::move(r));
   }
   return rows;
+}
+
+void AddRowStats(const ResultRow& r, core::Stats* stats) {
+  stats->Set("map", r.map);
+  stats->Set("query", r.query);
+  stats->Set("planner", r.planner);
+  stats->Set("repeat", static_cast<long long>(r.repeat));
+  stats->Set("status", r.status);
+  for (auto [key, value] : {std::pair{"length", &r.length}, std::pair{"optimum", &r.optimum},
+                            std::pair{"ratio", &r.ratio}, std::pair{"seconds", &r.seconds},
+                            std::pair{"setup_seconds", &r.setup_seconds}}) {
+    if (*value) stats->Set(key, **value);
+  }
+  if (r.expanded) stats->Set("expanded", *r.expanded);
+  if (r.peak_rss_kb) stats->Set("peak_rss_kb", *r.peak_rss_kb);
 }
 
 void WriteResults(std::ostream& out, const std::vector<ResultRow>& rows) {

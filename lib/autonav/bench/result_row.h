@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "autonav/core/geometry.h"
+#include "autonav/core/stats.h"
 
 namespace autonav::bench {
 
@@ -51,6 +52,9 @@ void CheckCsvField(const std::string& what, const std::string& text);
 // '#' comments are skipped. A malformed row is a core::InputError naming the source and line.
 std::vector<ResultRow> ReadResults(std::istream& in, const std::string& source);
 std::vector<ResultRow> ReadResultFiles(const std::vector<std::string>& paths);
+
+// The row's known fields as --stats entries (status, length, optimum, ratio, seconds, ...).
+void AddRowStats(const ResultRow& row, core::Stats* stats);
 
 // The header, then every row.
 void WriteResults(std::ostream& out, const std::vector<ResultRow>& rows);

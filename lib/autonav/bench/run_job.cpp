@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "autonav/analyze/map_analyzer.h"
+#include "autonav/app/checks.h"
 #include "autonav/app/tool.h"
 #include "autonav/core/error.h"
 #include "autonav/io/map_io.h"
@@ -108,15 +109,15 @@ void RunFlags::Register(CLI::App* app) {
   app->add_option("--start", start, "Start X,Y in metres")->required();
   app->add_option("--goal", goal, "Goal X,Y in metres")->required();
   app->add_option("--optimum", optimum, "The published optimal length, for the ratio column")
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
   app->add_option("--inflate", job.inflate, "Robot radius in metres")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
   app->add_option("--max-step", job.max_step, "smt: move limit per axis in metres")
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
   app->add_option("--repeat", job.repeat, "Which repeat this is (the row's repeat column)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(autonav::app::AtLeast(1));
   app->add_option("--param", params, "Planner parameter KEY=VALUE (repeatable)");
   app->add_flag("--no-time", job.no_time, "Leave seconds, setup_seconds and peak_rss_kb empty");
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "autonav/app/checks.h"
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
 #include "autonav/render/footer.h"
@@ -166,7 +167,7 @@ void RenderOptions::Register(CLI::App& app) {
       ->check(CLI::Range(0, 64));
   app.add_option("--inflate", inflate,
                  "Also outline each obstacle inflated by this radius (metres)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(autonav::app::AtLeast(0));
 }
 
 int RenderOptions::ScaleFor(int width, int height) const {
