@@ -18,7 +18,9 @@
 #include "autonav/io/obstacles_csv.h"
 #include "autonav/io/param_file.h"
 #include "autonav/io/pgm.h"
+#include "autonav/io/rational.h"
 #include "autonav/io/scan_log.h"
+#include "autonav/io/smt_response.h"
 
 namespace autonav::io {
 namespace {
@@ -269,6 +271,21 @@ TEST(ResourceLimitTest, MovingAiRowsBeyondTheFirstStepKeepTheirPlace) {
       EXPECT_EQ(map.at(i, side - 1 - row), want) << "row " << row << " column " << i;
     }
   }
+}
+
+TEST(FuzzFindingTest, NumbersWithLeadingZerosAreDecimal) {
+  // fuzz/regressions/smt_response: "09" threw std::invalid_argument from GMP, which took the
+  // leading 0 for an octal prefix; "0.75" read as octal 075 / 100 = 0.61.
+  mpq_class q;
+  ASSERT_TRUE(ParseRational("0.75", &q));
+  EXPECT_EQ(q, mpq_class(3, 4));
+  ASSERT_TRUE(ParseRational("010", &q));
+  EXPECT_EQ(q, 10);
+  ASSERT_TRUE(ParseRational("-07/08", &q));
+  EXPECT_EQ(q, mpq_class(-7, 8));
+  SmtResponse r = ParseSmtResponse("sat\n((x_0 0.09) (y_0 (/ 09.0 010.0)))\n", "r.txt");
+  EXPECT_EQ(*r.Find("x_0")->number, 0.09);
+  EXPECT_EQ(*r.Find("y_0")->number, 0.9);
 }
 
 TEST(ResourceLimitTest, GridsCostOneBytePerCell) {

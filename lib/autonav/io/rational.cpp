@@ -9,6 +9,10 @@
 namespace autonav::io {
 namespace {
 
+// A string of digits as a decimal integer. mpz_class(string) alone guesses the base from the
+// prefix, so "075" would be octal 61 and "09" an exception.
+mpz_class Decimal(const std::string& digits) { return mpz_class(digits, 10); }
+
 bool AllDigits(const std::string& s) {
   if (s.empty()) return false;
   for (char c : s) {
@@ -36,18 +40,18 @@ bool ParseRational(const std::string& text, mpq_class* out) {
   if (slash != std::string::npos) {
     std::string num = s.substr(0, slash), den = s.substr(slash + 1);
     if (!AllDigits(num) || !AllDigits(den)) return false;
-    mpz_class d(den);
+    mpz_class d = Decimal(den);
     if (d == 0) return false;
-    value = mpq_class(mpz_class(num), d);
+    value = mpq_class(Decimal(num), d);
   } else if (dot != std::string::npos) {
     std::string whole = s.substr(0, dot), frac = s.substr(dot + 1);
     if (!AllDigits(whole) || !AllDigits(frac)) return false;
     mpz_class scale;
     mpz_ui_pow_ui(scale.get_mpz_t(), 10, frac.size());
-    value = mpq_class(mpz_class(whole + frac), scale);
+    value = mpq_class(Decimal(whole + frac), scale);
   } else {
     if (!AllDigits(s)) return false;
-    value = mpq_class(mpz_class(s));
+    value = mpq_class(Decimal(s));
   }
   value.canonicalize();
   *out = negative ? mpq_class(-value) : value;
