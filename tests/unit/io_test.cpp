@@ -288,6 +288,13 @@ TEST(FuzzFindingTest, NumbersWithLeadingZerosAreDecimal) {
   EXPECT_EQ(*r.Find("y_0")->number, 0.9);
 }
 
+TEST(FuzzFindingTest, ParameterNamesMustBeNames) {
+  // fuzz/regressions/param_file: a key that is a list threw yaml-cpp's TypedBadConversion.
+  std::istringstream in("beams: 19\n[1, 2]: 3\n");
+  EXPECT_EQ(ErrorOf([&] { ReadParams(in, "p.yaml"); }),
+            "p.yaml:2: expected a flag name before ':'");
+}
+
 TEST(ResourceLimitTest, GridsCostOneBytePerCell) {
   static_assert(sizeof(grid::Cell) == 1);
   grid::Map map(300, 200, 0.05, {0, 0});

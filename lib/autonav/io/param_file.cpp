@@ -23,7 +23,10 @@ std::vector<ParamEntry> ReadParams(std::istream& in, const std::string& source) 
   for (const auto& entry : root) {
     const YAML::Node& name = entry.first;
     const YAML::Node& node = entry.second;
-    ParamEntry p{name.as<std::string>(), "", name.Mark().line + 1};
+    if (!name.IsScalar()) {
+      throw core::InputError(source, name.Mark().line + 1, "expected a flag name before ':'");
+    }
+    ParamEntry p{name.Scalar(), "", name.Mark().line + 1};
     if (node.IsScalar()) {
       p.value = node.as<std::string>();
     } else if (node.IsSequence()) {
