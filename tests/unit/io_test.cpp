@@ -232,10 +232,10 @@ TEST(ResourceLimitTest, PgmPixelsAreStoredAsTheyArrive) {
   EXPECT_EQ(ErrorOf([&] { ReadPgm(truncated, "t.pgm"); }),
             "t.pgm:3: truncated pixel data: expected 1600000000 bytes, got 10");
   // An image larger than the first step reads whole.
-  const int side = 4097;  // 4097^2 > 2^24 pixels
+  const int side = 1025;  // 1025^2 > 2^20 pixels, the first step
   std::string pixels(static_cast<size_t>(side) * side, '\0');
   for (size_t k = 0; k < pixels.size(); ++k) pixels[k] = static_cast<char>(k % 251);
-  std::istringstream big("P5\n4097 4097\n255\n" + pixels);
+  std::istringstream big("P5\n1025 1025\n255\n" + pixels);
   PgmImage image = ReadPgm(big, "big.pgm");
   ASSERT_EQ(image.pixels.size(), pixels.size());
   EXPECT_TRUE(std::equal(image.pixels.begin(), image.pixels.end(), pixels.begin(),
@@ -257,16 +257,16 @@ TEST(ResourceLimitTest, MovingAiBeyondTheCellLimitIsRefusedFromItsHeader) {
 }
 
 TEST(ResourceLimitTest, MovingAiRowsBeyondTheFirstStepKeepTheirPlace) {
-  const int side = 4097;  // allocated after row 4095 (2^24 cells of rows); row 4096 goes in last
-  std::string text = "type octile\nheight 4097\nwidth 4097\nmap\n";
+  const int side = 1025;  // allocated after row 1023 (2^20 cells of rows); row 1024 goes in last
+  std::string text = "type octile\nheight 1025\nwidth 1025\nmap\n";
   for (int row = 0; row < side; ++row) {
     for (int i = 0; i < side; ++i) text += (row + i) % 3 == 0 ? '@' : '.';
     text += '\n';
   }
   std::istringstream in(text);
   grid::Map map = ReadMovingAiMap(in, "big.map");
-  for (int row : {0, 1, 4095, 4096}) {
-    for (int i : {0, 1, 2, 4096}) {
+  for (int row : {0, 1, 1023, 1024}) {
+    for (int i : {0, 1, 2, 1024}) {
       const grid::Cell want = (row + i) % 3 == 0 ? grid::Cell::kOccupied : grid::Cell::kFree;
       EXPECT_EQ(map.at(i, side - 1 - row), want) << "row " << row << " column " << i;
     }

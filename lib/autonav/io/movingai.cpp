@@ -13,7 +13,7 @@ namespace {
 // The map is allocated once this many cells of rows have been read (or all of them): a header
 // that promises more rows than the file holds costs no more memory than the file, and a real
 // map one byte per cell plus at most one copy of the first rows.
-constexpr size_t kEagerCells = size_t{1} << 24;
+constexpr size_t kEagerCells = size_t{1} << 20;
 
 // The cell a terrain character stands for; false for an unknown character.
 bool Terrain(char c, grid::Cell* cell) {

@@ -61,7 +61,7 @@ class HeaderReader {
 // A header that promises more than the file holds thus costs no more memory than the file (a
 // 30-byte file that claims 40000 x 40000 pixels must not allocate 1.6 GB first), and a real
 // image costs one byte per pixel plus at most one copy of the first step.
-constexpr size_t kEagerPixels = size_t{1} << 24;
+constexpr size_t kEagerPixels = size_t{1} << 20;
 
 void ReadBinaryPixels(std::istream& in, size_t count, HeaderReader& header,
                       std::vector<uint8_t>* pixels) {
