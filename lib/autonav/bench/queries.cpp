@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/bench/queries.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <tuple>
@@ -102,6 +103,10 @@ std::vector<BenchQuery> ReadPairs(std::istream& in, const std::string& source) {
     double start[2], goal[2], max_step, inflate;
     if (!core::ParseNumberList(f[2], 2, start)) fail("start: expected X,Y, got '" + f[2] + "'");
     if (!core::ParseNumberList(f[3], 2, goal)) fail("goal: expected X,Y, got '" + f[3] + "'");
+    double steps;
+    if (!core::ParseDouble(f[4], &steps) || steps < 1 || steps != std::floor(steps)) {
+      fail("steps: expected a whole number >= 1, got '" + f[4] + "'");
+    }
     if (!core::ParseDouble(f[5], &max_step) || !(max_step > 0)) {
       fail("max_step: expected a positive number, got '" + f[5] + "'");
     }
@@ -113,6 +118,9 @@ std::vector<BenchQuery> ReadPairs(std::istream& in, const std::string& source) {
     q.max_step = max_step;
     q.inflate = inflate;
     queries.push_back(q);
+  }
+  if (queries.empty()) {
+    throw core::InputError(source, 0, "no queries (name map start goal steps max_step inflate)");
   }
   return queries;
 }
