@@ -191,9 +191,9 @@ ExitCode RunSmt(const autonav::app::Tool& tool, Flags& f) {
   out.Commit();
   std::string minimal =
       f.steps.empty() || f.steps == "auto"
-          ? (report.steps == report.lower_bound
-                 ? " (minimal: the lower bound)"
-                 : " (minimal: " + std::to_string(report.steps - 1) + " steps unsat)")
+          ? (report.steps == report.lower_bound ? " (minimal: the lower bound)"
+             : report.minimal ? " (minimal: " + std::to_string(report.steps - 1) + " steps unsat)"
+                              : " (not proved minimal: a smaller M timed out)")
           : "";
   std::string lazy = o.lazy ? ", lazy: " + std::to_string(report.encoded) + " of " +
                                   std::to_string(report.obstacles) + " obstacles encoded after " +

@@ -121,6 +121,44 @@ TEST(SmtPlanner, AutoStepsFindsTheMinimalM) {
   }
 }
 
+// A query that times out in the --steps auto search is not fatal: a solver that answers
+// "unknown" for M - 1 (and z3 otherwise) leaves the same M, reported as not proved minimal; one
+// that never answers makes the search fail with a solver error (exit 3).
+TEST(SmtPlanner, AutoStepsSurvivesAnUnknownAnswer) {
+  grid::Map map = io::ReadMap(Data("maps/door.yaml"));
+  Vec2 start{0.5, 0.5}, goal{1.6, 1.5};
+  SmtPlanOptions o;
+  o.max_step = 0.5;
+  SmtPlanner exact(o);
+  exact.SetMap(map, 0.15, true);
+  ASSERT_EQ(exact.Solve({start, goal}).status, Status::kSolved);
+  int m = exact.report().steps;
+  ASSERT_GT(m, exact.report().lower_bound);
+
+  std::string dir = TempDir("unknown");
+  std::filesystem::create_directories(dir);
+  std::string script = dir + "/solver.sh";
+  std::ofstream(script) << "if grep -q ' in " << m - 1
+                        << " moves ' \"$1\"; then echo unknown; else z3 \"$1\"; fi\n";
+  SmtPlanOptions u = o;
+  u.solver = "sh " + script + " {}";
+  u.explain = 0;
+  SmtPlanner planner(u);
+  planner.SetMap(map, 0.15, true);
+  PlanResult r = planner.Solve({start, goal});
+  ASSERT_EQ(r.status, Status::kSolved);
+  EXPECT_EQ(planner.report().steps, m);
+  EXPECT_FALSE(planner.report().minimal);
+  EXPECT_TRUE(Valid(map, r.plan, 0.15, start, goal));
+
+  SmtPlanOptions never = o;
+  never.solver = "sh -c 'echo unknown'";
+  never.max_steps = 8;
+  SmtPlanner stuck(never);
+  stuck.SetMap(map, 0.15, true);
+  EXPECT_THROW(stuck.Solve({start, goal}), core::SolverError);
+}
+
 TEST(SmtPlanner, SealedRoomIsUnsatAndTheCoreNamesTheWall) {
   grid::Map map = io::ReadMap(Data("maps/sealed.yaml"));
   SmtPlanOptions o;

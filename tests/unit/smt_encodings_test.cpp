@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -225,6 +226,79 @@ TEST(SmtEncodingsTest, GeodesicPruningIsExact) {
   EXPECT_GT(fewer, 12);
   EXPECT_GT(sat, 4);
   EXPECT_GT(unsat, 4);
+}
+
+// The geodesic band keeps a subset of the exact pairs plus the forced ones: a relaxation, so an
+// unsat band formula means an unsat exact one, and a sat exact one a sat band one.
+TEST(SmtEncodingsTest, GeodesicBandIsARelaxationWithItsForcedPairs) {
+  int smaller = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    core::Obstacles world = RandomWorld(seed);
+    for (int steps : {8, 14}) {
+      EncodeOptions o = Query("lra-faces", steps);
+      o.start = {1, 1};
+      o.goal = {11, 11};
+      o.max_step = 2;
+      EncodeOptions band = o;
+      band.geodesic_band = true;
+      EncodeResult exact = Encode(o, world, "w.csv");
+      EncodeResult banded = Encode(band, world, "w.csv");
+      std::string what = "seed " + std::to_string(seed) + " steps " + std::to_string(steps);
+      std::set<std::pair<int, int>> kept;
+      for (const SegmentObstacle& q : exact.problem.pairs) kept.insert({q.t, q.k});
+      for (const SegmentObstacle& q : banded.problem.pairs) {
+        EXPECT_TRUE(kept.count({q.t, q.k})) << what << " pair " << q.t << "," << q.k;
+      }
+      smaller += banded.problem.pairs.size() < exact.problem.pairs.size();
+      SolveStatus es = SolveAndExtract(exact).status, bs = SolveAndExtract(banded).status;
+      if (bs == SolveStatus::kUnsat) {
+        EXPECT_EQ(es, SolveStatus::kUnsat) << what;
+      }
+      if (es == SolveStatus::kSat) {
+        EXPECT_EQ(bs, SolveStatus::kSat) << what;
+      }
+      // A forced pair is kept even where the band drops it.
+      band.forced = {{0, 0}, {steps - 1, static_cast<int>(world.rects.size()) - 1}};
+      EncodeResult forced = Encode(band, world, "w.csv");
+      std::set<std::pair<int, int>> with;
+      for (const SegmentObstacle& q : forced.problem.pairs) with.insert({q.t, q.k});
+      for (const auto& f : band.forced) EXPECT_TRUE(with.count(f)) << what;
+    }
+  }
+  EXPECT_GT(smaller, 3);
+}
+
+// No plan has fewer moves than GeodesicStepBound. Behind a wall the bound is far above the
+// L-inf one (11 moves here), one move fewer is unsat, and a few more are sat; in free space the
+// bound is at most the L-inf one.
+TEST(SmtEncodingsTest, GeodesicStepBoundIsALowerBound) {
+  core::Obstacles wall;
+  wall.bounds = core::Rect{0, 0, 12, 12};
+  wall.rects = {core::Rect{0, 5.8, 10, 6.2}};  // the way from (1, 1) to (1, 11) rounds x = 10
+  EncodeOptions o = Query("lra-faces", 1);
+  o.start = {1, 1};
+  o.goal = {1, 11};
+  o.max_step = 1;
+  std::optional<int> bound = GeodesicStepBound(MakeProblem(o, wall, "wall.csv", false));
+  ASSERT_TRUE(bound.has_value());
+  EXPECT_GE(*bound, 17);  // about 20 m of L-inf path, at most 8 cells per move + 2
+  o.steps = *bound - 1;
+  EXPECT_EQ(SolveAndExtract(Encode(o, wall, "wall.csv")).status, SolveStatus::kUnsat);
+  o.steps = *bound + 6;
+  EXPECT_EQ(SolveAndExtract(Encode(o, wall, "wall.csv")).status, SolveStatus::kSat);
+
+  core::Obstacles none;
+  none.bounds = wall.bounds;
+  o.goal = {11, 11};
+  std::optional<int> free_bound = GeodesicStepBound(MakeProblem(o, none, "none.csv", false));
+  ASSERT_TRUE(free_bound.has_value());
+  EXPECT_LE(*free_bound, 11);
+  EXPECT_GE(*free_bound, 9);
+
+  // Sealed off: no path of cells, no bound.
+  wall.rects = {core::Rect{-1, 5.8, 13, 6.2}};
+  o.goal = {1, 11};
+  EXPECT_FALSE(GeodesicStepBound(MakeProblem(o, wall, "wall.csv", false)).has_value());
 }
 
 TEST(SmtEncodingsTest, ObjectiveIsWrittenAsMinimize) {

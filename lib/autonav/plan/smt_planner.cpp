@@ -226,6 +226,7 @@ bool ConvexCell(smt::Formula* f, const Model& model) {
 // One solved formula: its text and answer, the obstacle ids it encoded and, when sat, the plan.
 struct SmtPlanner::Attempt {
   bool sat = false;
+  bool unknown = false;  // timed out or unknown, in the --steps auto search only
   int steps = 0;
   int round = 0;
   std::vector<int> ids;
@@ -316,6 +317,16 @@ SmtPlanner::Attempt SmtPlanner::SolveSubset(int steps, int round, const Query& q
     eo.objective = options_.objective;
     eo.metric = options_.metric;
   }
+  // The lazy search's own queries keep only the geodesic band's pairs plus those its plans broke
+  // (Try checks every plan against every obstacle); core minimisation stays exact.
+  if (options_.lazy && stem.empty() && !optimizing_) {
+    eo.geodesic_band = true;
+    for (const auto& [t, id] : forced_[steps]) {
+      auto at = std::lower_bound(ids.begin(), ids.end(), id);
+      if (at != ids.end() && *at == id)
+        eo.forced.push_back({t, static_cast<int>(at - ids.begin())});
+    }
+  }
   smt::EncodeResult encoded = smt::Encode(eo, subset, source);
   if (optimizing_) a.formula = encoded.formula;
   SolveFormula(encoded.formula, encoded.counts, &a);
@@ -361,6 +372,11 @@ void SmtPlanner::SolveFormula(const smt::Formula& formula, const smt::FormulaCou
       throw core::UsageError(solved.message);
     case smt::SolveStatus::kUnknown:
     case smt::SolveStatus::kTimeout:
+      if (search_tolerates_unknown_) {
+        a->unknown = true;
+        return;
+      }
+      [[fallthrough]];
     case smt::SolveStatus::kCrash:
       throw core::SolverError(solved.message + " (" + std::to_string(a->steps) + " steps)");
   }
@@ -429,14 +445,23 @@ SmtPlanner::Attempt SmtPlanner::Try(int steps, const Query& query, std::vector<c
     report_.rounds = round;
     report_.encoded = static_cast<int>(ids.size());
     if (!a.sat) return a;  // fewer constraints unsat: the whole formula is unsat too
+    // Segment t of the plan hitting obstacle k: an obstacle not encoded joins the set; an encoded
+    // one whose pair the band left out gets that pair and its neighbours' (the next model tends
+    // to slide the crossing one segment along). A pair hit again gets every segment.
     bool added = false;
+    std::set<std::pair<int, int>>& forced = forced_[steps];
     for (size_t k = 0; k < inflated_.size(); ++k) {
-      if ((*active)[k]) continue;
       for (size_t i = 1; i < a.plan.points.size(); ++i) {
-        if (Hits(a.plan.points[i - 1], a.plan.points[i], inflated_[k])) {
+        if (!Hits(a.plan.points[i - 1], a.plan.points[i], inflated_[k])) continue;
+        added = true;
+        int id = static_cast<int>(k), t = static_cast<int>(i) - 1;
+        if (!(*active)[k]) {
           (*active)[k] = 1;
-          added = true;
           break;
+        }
+        bool again = forced.count({t, id}) > 0;
+        for (int u = again ? 0 : t - 2; u <= (again ? steps - 1 : t + 2); ++u) {
+          if (u >= 0 && u < steps) forced.insert({u, id});
         }
       }
     }
@@ -699,9 +724,14 @@ PlanResult SmtPlanner::Solve(const Query& query) {
     Attempt a = Try(fixed, query, &active);
     (a.sat ? best : last_unsat) = std::move(a);
   } else {
+    // A query that times out (or is unknown) counts as "no plan found" for the search's
+    // direction, but proves nothing: the M found is minimal only when M - 1 was answered unsat.
+    search_tolerates_unknown_ = true;
     int cap = static_cast<int>(o.max_steps);
     int lo = report_.lower_bound - 1;  // fewer moves cannot reach the goal
     int m = report_.lower_bound;
+    int unsat_below = lo;  // the largest M answered unsat (or below the bound)
+    std::optional<Attempt> last_unknown;
     for (;;) {
       if (m > cap) {
         if (lo >= cap) break;
@@ -713,8 +743,15 @@ PlanResult SmtPlanner::Solve(const Query& query) {
         break;
       }
       lo = m;
-      last_unsat = std::move(a);
-      m *= 2;
+      if (a.unknown) {
+        last_unknown = std::move(a);
+      } else {
+        unsat_below = m;
+        last_unsat = std::move(a);
+      }
+      // Doubling, but by a quarter from 64 moves on: the formula grows with M times the
+      // obstacles each segment can reach, and a long path's overshoot costs the most.
+      m = m < 64 ? 2 * m : m + (m + 3) / 4;
     }
     if (best) {
       int hi = best->steps;
@@ -726,9 +763,15 @@ PlanResult SmtPlanner::Solve(const Query& query) {
           best = std::move(a);
         } else {
           lo = mid;
+          if (!a.unknown) unsat_below = std::max(unsat_below, mid);
         }
       }
-      report_.minimal = true;
+      report_.minimal = unsat_below == best->steps - 1;
+    }
+    search_tolerates_unknown_ = false;
+    if (!best && last_unknown) {
+      throw core::SolverError("no answer within the time limit (" +
+                              std::to_string(last_unknown->steps) + " steps)");
     }
   }
 

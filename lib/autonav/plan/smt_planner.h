@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <map>
 #include <memory>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "autonav/core/obstacles.h"
@@ -135,6 +138,9 @@ class SmtPlanner : public Planner {
   std::vector<core::Rect> inflated_;  // every rectangle as the formula inflates it
   std::string source_;                // the obstacle file name formulas record
   bool lazy_files_ = false;
+  bool search_tolerates_unknown_ = false;  // --steps auto: a timed-out query is not fatal
+  // Lazy search: per M, the (segment, obstacle id) pairs kept beyond the geodesic band.
+  std::map<int, std::set<std::pair<int, int>>> forced_;
   bool optimizing_ = false;  // SolveSubset adds the objective
   SmtReport report_;
 };

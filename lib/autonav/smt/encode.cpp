@@ -50,7 +50,10 @@ std::vector<std::string> Comments(const Problem& p, const FormulaCounts& c) {
           " assertions, " + std::to_string(c.atoms) + " atoms (comparisons, each occurrence once).",
       "Constraints: " + std::to_string(p.pairs.size()) + " of " + std::to_string(p.pair_total()) +
           " (segment, obstacle) pairs" +
-          (p.pruned ? " after reachability pruning." : " (no pruning)."),
+          (!p.pruned ? " (no pruning)."
+           : o.geodesic_band
+               ? " in the geodesic band (a relaxation: a plan is checked against every pair)."
+               : " after reachability pruning."),
   };
   if (o.objective == "length") {
     std::string metric = o.metric == "euclid"

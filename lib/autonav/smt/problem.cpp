@@ -267,6 +267,19 @@ bool GeodesicPairs(Problem* p, const std::vector<std::optional<core::Rect>>& rea
       if (from_goal[k] <= lb) backward[t][k] = 1, ++bcount[t];
     }
   }
+  if (o.geodesic_band) {
+    for (const auto& [t, k] : o.forced) {
+      if (t >= 0 && t < m && k >= 0 && k < n) forward[t][k] = backward[t][k] = 2;
+    }
+    for (int t = 0; t < m; ++t) {
+      for (int k = 0; k < n; ++k) {
+        if (forward[t][k] == 2 || (forward[t][k] && backward[t][k])) p->pairs.push_back({t, k});
+      }
+    }
+    p->geodesic_split = -1;
+    p->geodesic_cell = h;
+    return true;
+  }
   // split = the number of forward steps; keep sum(fcount[< split]) + sum(bcount[>= split]) least.
   long long total = 0;
   for (int t = 0; t < m; ++t) total += bcount[t];

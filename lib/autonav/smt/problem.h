@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "autonav/core/geometry.h"
@@ -29,6 +30,13 @@ struct EncodeOptions {
   // With pruning, also the geodesic test (smt/encodings.md): obstacles that block the way from
   // the start or to the goal leave out the pairs behind them. Exact, like the box test.
   bool geodesic = true;
+  // With the geodesic test, keep a pair only when both its forward and its backward test keep it
+  // (the band of segments that can lie near the obstacle on a path from start to goal), plus the
+  // `forced` pairs. Not exact on its own: fewer constraints, so unsat stays unsat, but a model
+  // may cut through a dropped obstacle. For lazy loops that check every plan and force the pairs
+  // it breaks (an-plan --algo smt --lazy).
+  bool geodesic_band = false;
+  std::vector<std::pair<int, int>> forced;  // (segment t, obstacle k) kept whatever the pruning
   std::string objective = "none";
   std::string metric = "euclid";
   int polygon = 16;
