@@ -24,7 +24,9 @@ struct Flags {
 };
 
 ExitCode Jobs(const autonav::app::Tool& tool, const Flags& f) {
-  std::vector<bench::Job> jobs = bench::MakeJobs(f.jobs);
+  bench::JobsOptions options = f.jobs;
+  options.max_cells = tool.max_cells();
+  std::vector<bench::Job> jobs = bench::MakeJobs(options);
   io::OutputFile out(f.output);
   for (const bench::Job& job : jobs) out.stream() << bench::JobLine(job, f.jobs.exe) << "\n";
   out.Commit();
@@ -37,6 +39,7 @@ ExitCode Jobs(const autonav::app::Tool& tool, const Flags& f) {
 
 ExitCode Run(const autonav::app::Tool& tool, const Flags& f) {
   bench::Job job = f.run.Finish();
+  job.max_cells = tool.max_cells();
   bench::JobOutcome outcome = bench::RunJob(job);
   io::OutputFile out(f.output);
   out.stream() << bench::FormatResultRow(outcome.row) << "\n";
@@ -96,9 +99,11 @@ int main(int argc, char** argv) {
   Flags f;
   CLI::App* jobs = app.add_subcommand("jobs", "Write the job lines of a sweep");
   f.jobs.Register(jobs);
+  tool.AddMapLimit(jobs);
   jobs->add_option("-o,--output", f.output, "Job lines; - for stdout")->capture_default_str();
   CLI::App* run = app.add_subcommand("run", "Run one job and print its CSV row");
   f.run.Register(run);
+  tool.AddMapLimit(run);
   run->add_option("-o,--output", f.output, "The row; - for stdout")->capture_default_str();
   app.add_subcommand("header", "Print the results CSV's header line");
   CLI::App* merge = app.add_subcommand("merge", "Check result rows and write them with a header");

@@ -34,6 +34,9 @@ std::vector<std::string> JobArguments(const Job& job) {
   if (job.max_step != 0) args.push_back("--max-step=" + core::FormatFixed(job.max_step));
   if (job.repeat != 1) args.push_back("--repeat=" + std::to_string(job.repeat));
   for (const auto& [key, value] : job.params) args.push_back("--param=" + key + "=" + value);
+  if (job.max_cells != io::kDefaultMaxCells) {
+    args.push_back("--max-cells=" + std::to_string(job.max_cells));
+  }
   if (job.no_time) args.push_back("--no-time");
   return args;
 }

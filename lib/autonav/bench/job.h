@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "autonav/core/geometry.h"
+#include "autonav/io/grid_limit.h"
 
 namespace autonav::bench {
 
@@ -27,6 +28,7 @@ struct Job {
   int repeat = 1;       // 1..R: which of the --repeat runs of the same query
   std::vector<std::pair<std::string, std::string>> params;  // the planner's --param KEY=VALUE
   bool no_time = false;  // leave the time and memory columns empty (deterministic rows)
+  long long max_cells = io::kDefaultMaxCells;  // refuse bigger maps (--max-cells)
 };
 
 // `text` as one POSIX shell word: unchanged when it is non-empty and made only of letters,

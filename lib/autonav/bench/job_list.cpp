@@ -47,9 +47,10 @@ std::vector<BenchQuery> Queries(const JobsOptions& o) {
   auto add = [&](std::vector<BenchQuery> more) {
     for (BenchQuery& q : more) queries.push_back(std::move(q));
   };
-  for (const std::string& s : o.scens) add(ScenarioQueries(s, ""));
+  for (const std::string& s : o.scens) add(ScenarioQueries(s, "", o.max_cells));
   for (const std::string& p : o.pairs) add(ReadPairsFile(p));
-  for (const std::string& m : o.maps) add(RandomQueries(m, o.random, o.seed, o.inflate));
+  for (const std::string& m : o.maps)
+    add(RandomQueries(m, o.random, o.seed, o.inflate, o.max_cells));
   return queries;
 }
 
@@ -105,6 +106,7 @@ std::vector<Job> MakeJobs(const JobsOptions& o) {
       job.inflate = q.inflate;
       job.params = params[k];
       job.no_time = o.no_time;
+      job.max_cells = o.max_cells;
       if (job.algo == "smt") {
         job.max_step = q.max_step.value_or(o.max_step);
         if (!(job.max_step > 0)) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "autonav/bench/job.h"
+#include "autonav/io/grid_limit.h"
 
 namespace autonav::bench {
 
@@ -24,9 +25,10 @@ struct JobsOptions {
   std::vector<std::string> algos = {"astar"};
   std::vector<std::string> params;  // ALGO:KEY=VALUE, a --param of that planner's jobs
   int repeat = 1;
-  bool no_time = false;          // every job line gets --no-time
-  bool absolute = false;         // map paths made absolute
-  std::string exe = "an-bench";  // the command the job lines start with
+  bool no_time = false;                        // every job line gets --no-time
+  bool absolute = false;                       // map paths made absolute
+  std::string exe = "an-bench";                // the command the job lines start with
+  long long max_cells = io::kDefaultMaxCells;  // maps read and job lines: --max-cells
 
   // Registers --scen, --pairs, --map, --random, --seed, --inflate, --max-step, --algo, --param,
   // --repeat, --no-time, --absolute and --exe.

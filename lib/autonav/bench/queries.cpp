@@ -66,10 +66,11 @@ std::vector<int> Regions(const plan::GridGraph& g) {
 
 }  // namespace
 
-std::vector<BenchQuery> ScenarioQueries(const std::string& scen_path, const std::string& map_path) {
+std::vector<BenchQuery> ScenarioQueries(const std::string& scen_path, const std::string& map_path,
+                                        long long max_cells) {
   io::Scenario scenario = io::ReadMovingAiScenFile(scen_path);
   std::string map_name = map_path.empty() ? io::ScenarioMapPath(scen_path, scenario) : map_path;
-  grid::Map map = io::ReadMap(map_name);
+  grid::Map map = io::ReadMap(map_name, max_cells);
   std::vector<BenchQuery> queries;
   for (const io::ScenQuery& q : scenario.queries) {
     CheckScenQuery(q, map, scenario.source, map_name);
@@ -131,8 +132,8 @@ std::vector<BenchQuery> ReadPairsFile(const std::string& path) {
 }
 
 std::vector<BenchQuery> RandomQueries(const std::string& map_path, int count, uint64_t seed,
-                                      double inflate) {
-  grid::Map map = io::ReadMap(map_path);
+                                      double inflate, long long max_cells) {
+  grid::Map map = io::ReadMap(map_path, max_cells);
   plan::GridOptions options;
   options.inflate = inflate;
   plan::GridGraph graph(map, options);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "autonav/core/geometry.h"
+#include "autonav/io/grid_limit.h"
 
 namespace autonav::bench {
 
@@ -26,7 +27,8 @@ struct BenchQuery {
 // an-plan --scen finds it): cell centres in world metres (1 m cells, x = column + 0.5, y =
 // height - row - 0.5), the raw grid (inflate 0), ids 0, 1, ... in file order. The map is read to
 // check that each query fits it; a query that does not is a core::InputError naming its line.
-std::vector<BenchQuery> ScenarioQueries(const std::string& scen_path, const std::string& map_path);
+std::vector<BenchQuery> ScenarioQueries(const std::string& scen_path, const std::string& map_path,
+                                        long long max_cells = io::kDefaultMaxCells);
 
 // A pairs file of bench/ (`name map start goal steps max_step inflate` per line, '#' comments,
 // blank lines skipped; `steps` is not used). Errors name the source and line.
@@ -36,8 +38,8 @@ std::vector<BenchQuery> ReadPairsFile(const std::string& path);
 // `count` seeded queries on the map at `map_path`: start and goal drawn uniformly from the free
 // nodes of its grid for a robot of radius `inflate` (an-plan's default grid), redrawn until both
 // lie in one connected region; ids r<seed>-1, r<seed>-2, ... A map without two connected free
-// nodes is a core::InputError.
+// nodes is a core::InputError. Maps of more than `max_cells` cells are refused (io::ReadMap).
 std::vector<BenchQuery> RandomQueries(const std::string& map_path, int count, uint64_t seed,
-                                      double inflate);
+                                      double inflate, long long max_cells = io::kDefaultMaxCells);
 
 }  // namespace autonav::bench

@@ -135,7 +135,7 @@ JobOutcome RunJob(const Job& job) {
   CheckCsvField("map path", job.map);
   CheckCsvField("query id", job.query);
   plan::ConfigurePlanner(job.algo, job.params);  // unknown names and keys fail before reading
-  grid::Map map = io::ReadMap(job.map);
+  grid::Map map = io::ReadMap(job.map, job.max_cells);
   JobOutcome out;
   ResultRow& row = out.row;
   row.map = job.map;
