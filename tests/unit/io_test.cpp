@@ -200,6 +200,9 @@ TEST(FuzzFindingTest, ErrorsPrintOnOneLine) {
             "f.csv:3: '0.05\\r\\x0f' is not a number");
   EXPECT_EQ(app::OneLine("a\nb\tc\x7f"), "a\\nb\\tc\\x7f");
   EXPECT_EQ(app::OneLine(std::string(5000, 'x')).size(), 1003u);
+  // Bytes of a binary file that are no UTF-8 are escaped too; UTF-8 text stays as it is.
+  EXPECT_EQ(app::OneLine("m.map:1: '\x89PNG' in \xc3\xa9t\xc3\xa9/\xe2\x82\xac.map \xc3"),
+            "m.map:1: '\\x89PNG' in \xc3\xa9t\xc3\xa9/\xe2\x82\xac.map \\xc3");
 }
 
 TEST(FuzzFindingTest, FormulaHeaderCountsAreCheckedBeforeConversion) {

@@ -97,15 +97,38 @@ void Tool::CommitStats() {
   stats_out_->Commit();
 }
 
+namespace {
+
+// The length of the UTF-8 sequence of 2 to 4 bytes that starts at text[i]; 0 when there is none.
+size_t Utf8Length(const std::string& text, size_t i) {
+  const unsigned char c = text[i];
+  const size_t n = c >= 0xc2 && c <= 0xdf   ? 2
+                   : c >= 0xe0 && c <= 0xef ? 3
+                   : c >= 0xf0 && c <= 0xf4 ? 4
+                                            : 0;
+  if (n == 0 || i + n > text.size()) return 0;
+  for (size_t k = 1; k < n; ++k) {
+    if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return 0;
+  }
+  return n;
+}
+
+}  // namespace
+
 std::string OneLine(const std::string& message) {
   constexpr size_t kMaxLength = 1000;
   std::string line;
-  for (unsigned char c : message) {
+  for (size_t i = 0; i < message.size(); ++i) {
+    const unsigned char c = message[i];
     if (line.size() >= kMaxLength) {
       line += "...";
       break;
     }
-    if (c >= 0x20 && c != 0x7f) {
+    const size_t utf8 = c >= 0x80 ? Utf8Length(message, i) : 0;
+    if (utf8 > 0) {
+      line.append(message, i, utf8);  // a file name or a quoted word in another script
+      i += utf8 - 1;
+    } else if (c >= 0x20 && c < 0x7f) {
       line += static_cast<char>(c);
     } else if (c == '\r' || c == '\n' || c == '\t') {
       line += c == '\r' ? "\\r" : c == '\n' ? "\\n" : "\\t";

@@ -64,8 +64,9 @@ class Tool {
   long long max_cells_ = io::kDefaultMaxCells;
 };
 
-// `message` as one printable line: control characters (a CR or NUL quoted from a bad file)
-// become C escapes such as \r and \x0f, and a message longer than 1000 characters is cut.
+// `message` as one printable line: control characters (a CR or NUL quoted from a bad file) and
+// bytes that are not UTF-8 (from a binary one) become C escapes such as \r, \x0f and \x89, and
+// a message longer than 1000 characters is cut.
 std::string OneLine(const std::string& message);
 
 // Splits repeatable `--param KEY=VALUE` texts into pairs; a usage error names a malformed one.
