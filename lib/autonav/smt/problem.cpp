@@ -123,9 +123,8 @@ bool Separated(const core::Rect& a, const core::Rect& b) {
 // unblocked cells from the cells holding a point.
 class ReachGrid {
  public:
-  ReachGrid(const Problem& p, double h)
-      : h_(h), origin_{p.waypoint_bounds.xmin, p.waypoint_bounds.ymin} {
-    const core::Rect& w = p.waypoint_bounds;
+  // Over `w`: the way-point bounds, or a part of them that holds every path that matters.
+  ReachGrid(const Problem& p, double h, const core::Rect& w) : h_(h), origin_{w.xmin, w.ymin} {
     nx_ = std::max(1, static_cast<int>(std::ceil(w.Width() / h)));
     ny_ = std::max(1, static_cast<int>(std::ceil(w.Height() / h)));
     blocked_.assign(Size(), 0);
@@ -201,9 +200,8 @@ class ReachGrid {
 // The geodesic grid's cell side: small enough for an inflated obstacle (at least 2 clearances
 // wide) to hold 2 whole cells, at most V / 8, and coarser when the grid would exceed
 // kMaxGeodesicCells.
-double GeodesicCell(const Problem& p) {
+double GeodesicCell(const Problem& p, const core::Rect& w) {
   const EncodeOptions& o = p.options;
-  const core::Rect& w = p.waypoint_bounds;
   double h = std::min(o.max_step / 8, std::max(p.clearance() / 2, o.max_step / 64));
   return std::max(h, std::sqrt(w.Width() * w.Height() / kMaxGeodesicCells));
 }
@@ -245,8 +243,16 @@ bool GeodesicPairs(Problem* p, const std::vector<std::optional<core::Rect>>& rea
   const int m = o.steps;
   const int n = p->obstacle_count;
   if (1LL * m * n > kMaxGeodesicPairs) return false;
-  double h = GeodesicCell(*p);
-  ReachGrid grid(*p, h);
+  // Every segment lies in the bounding box of the reachable boxes, so the grid need cover only
+  // that (a curve inside it joins its cells inside it): on a large map with a short query, a
+  // small part of the bounds.
+  core::Rect area = p->waypoint_bounds;
+  if (std::all_of(reach.begin(), reach.end(), [](const auto& r) { return r.has_value(); })) {
+    area = *reach.front();
+    for (const auto& r : reach) area = area.Union(*r);
+  }
+  double h = GeodesicCell(*p, area);
+  ReachGrid grid(*p, h, area);
   std::vector<int> from_start = NearestDistances(*p, grid, grid.Distances(o.start));
   std::vector<int> from_goal = NearestDistances(*p, grid, grid.Distances(o.goal));
   std::vector<std::vector<char>> forward(m), backward(m);
@@ -376,8 +382,8 @@ Problem MakeProblem(const EncodeOptions& options, const core::Obstacles& obstacl
 
 std::optional<int> GeodesicStepBound(const Problem& p) {
   const EncodeOptions& o = p.options;
-  double h = GeodesicCell(p);
-  ReachGrid grid(p, h);
+  double h = GeodesicCell(p, p.waypoint_bounds);
+  ReachGrid grid(p, h, p.waypoint_bounds);
   std::vector<int> dist = grid.Distances(o.start);
   auto [i0, i1] = grid.XRange(o.goal.x, o.goal.x);
   auto [j0, j1] = grid.YRange(o.goal.y, o.goal.y);
