@@ -42,3 +42,20 @@ autonav_unit_test(bench_test)
 # The whole loop (examples/autonomy.sh) on environment-1: explore, map, localize, plan, drive.
 add_test(NAME examples/autonomy-environment-1
          COMMAND bash -c "PATH='${CMAKE_BINARY_DIR}/bin':$PATH bash '${CMAKE_SOURCE_DIR}/examples/autonomy.sh' '${CMAKE_SOURCE_DIR}/maps/environment-1.yaml' --start 1,1,0 --goal 8.5,1.5 --seed 2 --out '${CMAKE_CURRENT_BINARY_DIR}/autonomy-environment-1' && test -s '${CMAKE_CURRENT_BINARY_DIR}/autonomy-environment-1/index.html'")
+
+# The bad-input matrix (badinput/matrix.py, Python 3 stdlib): every tool x every malformed-input
+# class runs the real binary and asserts the exit status, the one-line message and that no output
+# is left behind. One test per tool, so that a failure names it; every-tool fails when a
+# cmd/an-*.cpp has no rows.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  foreach(tool an-analyze an-bench an-check an-encode an-eval an-extract an-localize an-plan
+               an-render an-sim an-slam an-solve)
+    add_test(NAME badinput/${tool}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/badinput/matrix.py
+                     --bin ${CMAKE_BINARY_DIR}/bin --tool ${tool})
+  endforeach()
+  add_test(NAME badinput/every-tool
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/badinput/matrix.py
+                   --bin ${CMAKE_BINARY_DIR}/bin --check-tools)
+endif()
