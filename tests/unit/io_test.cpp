@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -296,6 +297,26 @@ TEST(FuzzFindingTest, ParameterNamesMustBeNames) {
   std::istringstream in("beams: 19\n[1, 2]: 3\n");
   EXPECT_EQ(ErrorOf([&] { ReadParams(in, "p.yaml"); }),
             "p.yaml:2: expected a flag name before ':'");
+}
+
+TEST(FuzzFindingTest, AlgebraicNumbersOfHighDegreeAreRefused) {
+  // fuzz/regressions/smt_response: (^ (^ (+ x 1) 1000) 1000) expanded a degree-10^6 polynomial
+  // (a timeout); degree 999 took seconds to isolate. Degrees up to kMaxRootDegree are read.
+  auto read = [](const std::string& value) {
+    return ParseSmtResponse("sat\n((x " + value + "))\n", "r.txt");
+  };
+  EXPECT_NE(ErrorOf([&] {
+              read("(root-obj (^ (^ (+ x 1) 1000) 1000) 1)");
+            }).find("r.txt:2: root-obj polynomial of degree above 100 (unsupported)"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] { read("(root-obj (* (^ x 60) (^ x 41)) 1)"); }).find("above 100"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              read("(_ real_algebraic_number <1*x^101 + (-3), (1, 2)>)");
+            }).find("algebraic number of degree above 100 (unsupported)"),
+            std::string::npos);
+  EXPECT_NEAR(*read("(root-obj (+ (^ x 100) (- 2)) 1)").Find("x")->number, -std::pow(2, 0.01),
+              1e-15);
 }
 
 TEST(ResourceLimitTest, GridsCostOneBytePerCell) {

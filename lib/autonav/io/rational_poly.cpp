@@ -210,7 +210,7 @@ namespace {
 
 // libpoly's printing of a univariate integer polynomial: monomials from the highest degree,
 // joined by " + ", negative coefficients in parentheses: "1*x^2 + (-2)", "(-3)*x^3 + 1*x + 1".
-bool ParseLibpolyPoly(const std::string& text, RationalPoly* out) {
+bool ParseLibpolyPoly(const std::string& text, RationalPoly* out, bool* too_high) {
   RationalPoly sum;
   std::string term;
   std::istringstream terms(text);
@@ -232,6 +232,10 @@ bool ParseLibpolyPoly(const std::string& text, RationalPoly* out) {
     } else if (!power.empty()) {
       return false;
     }
+    if (degree > kMaxRootDegree) {
+      *too_high = true;
+      return false;
+    }
     sum = sum + RationalPoly::X().Pow(degree).Scaled(c);
   }
   *out = sum;
@@ -251,9 +255,10 @@ LibpolyRoot ParseLibpolyRoot(const std::string& payload, mpq_class* root) {
   if (open == std::string::npos || open == 0) return LibpolyRoot::kMalformed;
   size_t comma = s.find_last_not_of(' ', open - 1);
   RationalPoly poly;
+  bool too_high = false;
   if (comma == std::string::npos || s[comma] != ',' ||
-      !ParseLibpolyPoly(s.substr(0, comma), &poly)) {
-    return LibpolyRoot::kMalformed;
+      !ParseLibpolyPoly(s.substr(0, comma), &poly, &too_high)) {
+    return too_high ? LibpolyRoot::kTooHigh : LibpolyRoot::kMalformed;
   }
   char close = s.back();
   std::string interval = s.substr(open + 1, s.size() - open - 2);

@@ -54,11 +54,16 @@ std::optional<mpq_class> RealRoot(const RationalPoly& p, int k);
 std::optional<mpq_class> RootInInterval(const RationalPoly& p, const mpq_class& lo, bool lo_open,
                                         const mpq_class& hi, bool hi_open);
 
+// The highest polynomial degree the response reader accepts for an algebraic number. Root
+// isolation slows steeply with the degree (about a second at 1000, unsanitized), and the
+// formulas autonav writes give degrees of a few, so a higher degree is refused as bad input.
+constexpr int kMaxRootDegree = 100;
+
 // cvc5's algebraic numbers as libpoly prints them, the payload of
 // `(_ real_algebraic_number <1*x^2 + (-2), (-3/2, -5/4)>)` between the angle brackets: an
 // integer polynomial and an interval ("(lo, hi)", '[' or ']' for a closed end, "[q]" a point)
-// that holds exactly one of its roots.
-enum class LibpolyRoot { kRoot, kMalformed, kNotOneRoot };
+// that holds exactly one of its roots. kTooHigh: a degree above kMaxRootDegree.
+enum class LibpolyRoot { kRoot, kMalformed, kNotOneRoot, kTooHigh };
 LibpolyRoot ParseLibpolyRoot(const std::string& payload, mpq_class* root);
 
 // Number of distinct real roots of `p` (0 for a constant).

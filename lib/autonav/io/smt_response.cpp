@@ -178,7 +178,13 @@ bool IsInteger(const Sexpr& e, long max, long* out) {
   return *out <= max;
 }
 
+[[noreturn]] void TooHigh(const Sexpr& e, const Reader& r) {
+  r.Fail(e.line, "root-obj polynomial of degree above " + std::to_string(kMaxRootDegree) +
+                     " (unsupported): " + Show(e));
+}
+
 // The polynomial in `x` of a root-obj: numerals, x, +, -, *, (^ p n) and division by constants.
+// Degrees above kMaxRootDegree are refused before they are computed.
 RationalPoly EvalPoly(const Sexpr& e, const Reader& r) {
   mpq_class q;
   if (e.kind == Sexpr::Kind::kAtom) {
@@ -195,12 +201,15 @@ RationalPoly EvalPoly(const Sexpr& e, const Reader& r) {
     if (e.items.size() != 3 || !IsInteger(e.items[2], 1000, &exponent)) {
       r.Fail(e.line, "root-obj polynomial: bad power " + Show(e));
     }
-    return EvalPoly(e.items[1], r).Pow(static_cast<int>(exponent));
+    RationalPoly base = EvalPoly(e.items[1], r);
+    if (base.degree() * exponent > kMaxRootDegree) TooHigh(e, r);
+    return base.Pow(static_cast<int>(exponent));
   }
   RationalPoly acc = EvalPoly(e.items[1], r);
   if (op == "-" && e.items.size() == 2) return acc.Scaled(-1);
   for (size_t i = 2; i < e.items.size(); ++i) {
     RationalPoly arg = EvalPoly(e.items[i], r);
+    if (op == "*" && acc.degree() + arg.degree() > kMaxRootDegree) TooHigh(e, r);
     if (op == "+") {
       acc = acc + arg;
     } else if (op == "-") {
@@ -226,6 +235,9 @@ Number EvalLibpolyAlgebraic(const Sexpr& e, const Reader& r) {
       r.Fail(e.line, "malformed algebraic number <" + e.text + ">");
     case LibpolyRoot::kNotOneRoot:
       r.Fail(e.line, "algebraic number <" + e.text + "> does not isolate one root");
+    case LibpolyRoot::kTooHigh:
+      r.Fail(e.line, "algebraic number of degree above " + std::to_string(kMaxRootDegree) +
+                         " (unsupported): <" + e.text + ">");
   }
   return {root, true};
 }
