@@ -31,7 +31,9 @@ std::vector<BenchQuery> ScenarioQueries(const std::string& scen_path, const std:
                                         long long max_cells = io::kDefaultMaxCells);
 
 // A pairs file of bench/ (`name map start goal steps max_step inflate` per line, '#' comments,
-// blank lines skipped; `steps` is not used). Errors name the source and line.
+// blank lines skipped; `steps`, lra-faces' smallest M, must be a whole number >= 1 but is not
+// used). A file without queries and every malformed line are core::InputErrors naming the source
+// (and line).
 std::vector<BenchQuery> ReadPairs(std::istream& in, const std::string& source);
 std::vector<BenchQuery> ReadPairsFile(const std::string& path);
 
