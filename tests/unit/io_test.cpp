@@ -299,23 +299,32 @@ TEST(FuzzFindingTest, ParameterNamesMustBeNames) {
             "p.yaml:2: expected a flag name before ':'");
 }
 
-TEST(FuzzFindingTest, AlgebraicNumbersOfHighDegreeAreRefused) {
+TEST(FuzzFindingTest, AlgebraicNumbersBeyondTheLimitsAreRefused) {
   // fuzz/regressions/smt_response: (^ (^ (+ x 1) 1000) 1000) expanded a degree-10^6 polynomial
-  // (a timeout); degree 999 took seconds to isolate. Degrees up to kMaxRootDegree are read.
+  // (a timeout), and roots of degree 999, or of degree 32 with 100-digit coefficients, took
+  // seconds to isolate. Up to degree 16 and 128-bit numbers they are read.
   auto read = [](const std::string& value) {
     return ParseSmtResponse("sat\n((x " + value + "))\n", "r.txt");
   };
+  const std::string beyond = "algebraic number beyond degree 16 or 128-bit ";
   EXPECT_NE(ErrorOf([&] {
               read("(root-obj (^ (^ (+ x 1) 1000) 1000) 1)");
-            }).find("r.txt:2: root-obj polynomial of degree above 100 (unsupported)"),
+            }).find("r.txt:2: " + beyond + "coefficients (unsupported)"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([&] { read("(root-obj (* (^ x 60) (^ x 41)) 1)"); }).find("above 100"),
+  EXPECT_NE(ErrorOf([&] { read("(root-obj (* (^ x 9) (^ x 8)) 1)"); }).find(beyond),
+            std::string::npos);
+  const std::string two129 = "680564733841876926926749214863536422912";  // 2^129
+  EXPECT_NE(ErrorOf([&] { read("(root-obj (+ (^ x 2) (- " + two129 + ")) 1)"); }).find(beyond),
             std::string::npos);
   EXPECT_NE(ErrorOf([&] {
-              read("(_ real_algebraic_number <1*x^101 + (-3), (1, 2)>)");
-            }).find("algebraic number of degree above 100 (unsupported)"),
+              read("(_ real_algebraic_number <1*x^17 + (-3), (1, 2)>)");
+            }).find(beyond + "numbers (unsupported)"),
             std::string::npos);
-  EXPECT_NEAR(*read("(root-obj (+ (^ x 100) (- 2)) 1)").Find("x")->number, -std::pow(2, 0.01),
+  EXPECT_NE(ErrorOf([&] {
+              read("(_ real_algebraic_number <1*x^2 + (-2), (1, " + two129 + ")>)");
+            }).find(beyond),
+            std::string::npos);
+  EXPECT_NEAR(*read("(root-obj (+ (^ x 16) (- 2)) 1)").Find("x")->number, -std::pow(2, 1 / 16.0),
               1e-15);
 }
 

@@ -170,6 +170,19 @@ class SturmSequence {
 
 }  // namespace
 
+bool WithinRootLimits(const mpq_class& q) {
+  return mpz_sizeinbase(q.get_num_mpz_t(), 2) <= kMaxRootBits &&
+         mpz_sizeinbase(q.get_den_mpz_t(), 2) <= kMaxRootBits;
+}
+
+bool WithinRootLimits(const RationalPoly& p) {
+  if (p.degree() > kMaxRootDegree) return false;
+  for (const mpq_class& c : p.coefficients()) {
+    if (!WithinRootLimits(c)) return false;
+  }
+  return true;
+}
+
 int CountRealRoots(const RationalPoly& p) {
   if (p.degree() < 1) return 0;
   SturmSequence s(p);
@@ -210,7 +223,7 @@ namespace {
 
 // libpoly's printing of a univariate integer polynomial: monomials from the highest degree,
 // joined by " + ", negative coefficients in parentheses: "1*x^2 + (-2)", "(-3)*x^3 + 1*x + 1".
-bool ParseLibpolyPoly(const std::string& text, RationalPoly* out, bool* too_high) {
+bool ParseLibpolyPoly(const std::string& text, RationalPoly* out, bool* too_large) {
   RationalPoly sum;
   std::string term;
   std::istringstream terms(text);
@@ -233,7 +246,7 @@ bool ParseLibpolyPoly(const std::string& text, RationalPoly* out, bool* too_high
       return false;
     }
     if (degree > kMaxRootDegree) {
-      *too_high = true;
+      *too_large = true;
       return false;
     }
     sum = sum + RationalPoly::X().Pow(degree).Scaled(c);
@@ -255,10 +268,10 @@ LibpolyRoot ParseLibpolyRoot(const std::string& payload, mpq_class* root) {
   if (open == std::string::npos || open == 0) return LibpolyRoot::kMalformed;
   size_t comma = s.find_last_not_of(' ', open - 1);
   RationalPoly poly;
-  bool too_high = false;
+  bool too_large = false;
   if (comma == std::string::npos || s[comma] != ',' ||
-      !ParseLibpolyPoly(s.substr(0, comma), &poly, &too_high)) {
-    return too_high ? LibpolyRoot::kTooHigh : LibpolyRoot::kMalformed;
+      !ParseLibpolyPoly(s.substr(0, comma), &poly, &too_large)) {
+    return too_large ? LibpolyRoot::kTooLarge : LibpolyRoot::kMalformed;
   }
   char close = s.back();
   std::string interval = s.substr(open + 1, s.size() - open - 2);
@@ -267,6 +280,9 @@ LibpolyRoot ParseLibpolyRoot(const std::string& payload, mpq_class* root) {
   if ((close != ')' && close != ']') || !ParseRational(Trim(interval.substr(0, mid)), &lo) ||
       !ParseRational(Trim(mid == std::string::npos ? interval : interval.substr(mid + 1)), &hi)) {
     return LibpolyRoot::kMalformed;
+  }
+  if (!WithinRootLimits(poly) || !WithinRootLimits(lo) || !WithinRootLimits(hi)) {
+    return LibpolyRoot::kTooLarge;
   }
   auto found = RootInInterval(poly, lo, s[open] == '(', hi, close == ')');
   if (!found) return LibpolyRoot::kNotOneRoot;

@@ -54,16 +54,22 @@ std::optional<mpq_class> RealRoot(const RationalPoly& p, int k);
 std::optional<mpq_class> RootInInterval(const RationalPoly& p, const mpq_class& lo, bool lo_open,
                                         const mpq_class& hi, bool hi_open);
 
-// The highest polynomial degree the response reader accepts for an algebraic number. Root
-// isolation slows steeply with the degree (about a second at 1000, unsanitized), and the
-// formulas autonav writes give degrees of a few, so a higher degree is refused as bad input.
-constexpr int kMaxRootDegree = 100;
+// The algebraic numbers the response reader isolates: degree at most kMaxRootDegree, and every
+// coefficient and interval end a rational whose numerator and denominator have at most
+// kMaxRootBits bits. Sturm sequences slow steeply with both (unsanitized: degree 16 with
+// 200-digit coefficients 2.5 s, degree 32 with 100-digit ones 11 s), while z3 and cvc5 answer
+// autonav's formulas with degrees 2 and 3 and one-digit coefficients (tests/data/responses),
+// so larger ones are refused as bad input.
+constexpr int kMaxRootDegree = 16;
+constexpr int kMaxRootBits = 128;
+bool WithinRootLimits(const RationalPoly& p);
+bool WithinRootLimits(const mpq_class& q);
 
 // cvc5's algebraic numbers as libpoly prints them, the payload of
 // `(_ real_algebraic_number <1*x^2 + (-2), (-3/2, -5/4)>)` between the angle brackets: an
 // integer polynomial and an interval ("(lo, hi)", '[' or ']' for a closed end, "[q]" a point)
-// that holds exactly one of its roots. kTooHigh: a degree above kMaxRootDegree.
-enum class LibpolyRoot { kRoot, kMalformed, kNotOneRoot, kTooHigh };
+// that holds exactly one of its roots. kTooLarge: beyond the limits above.
+enum class LibpolyRoot { kRoot, kMalformed, kNotOneRoot, kTooLarge };
 LibpolyRoot ParseLibpolyRoot(const std::string& payload, mpq_class* root);
 
 // Number of distinct real roots of `p` (0 for a constant).

@@ -178,9 +178,10 @@ bool IsInteger(const Sexpr& e, long max, long* out) {
   return *out <= max;
 }
 
-[[noreturn]] void TooHigh(const Sexpr& e, const Reader& r) {
-  r.Fail(e.line, "root-obj polynomial of degree above " + std::to_string(kMaxRootDegree) +
-                     " (unsupported): " + Show(e));
+// An algebraic number beyond io::kMaxRootDegree or io::kMaxRootBits.
+[[noreturn]] void TooLarge(const Sexpr& e, const Reader& r) {
+  r.Fail(e.line, "algebraic number beyond degree " + std::to_string(kMaxRootDegree) + " or " +
+                     std::to_string(kMaxRootBits) + "-bit coefficients (unsupported): " + Show(e));
 }
 
 // The polynomial in `x` of a root-obj: numerals, x, +, -, *, (^ p n) and division by constants.
@@ -202,14 +203,14 @@ RationalPoly EvalPoly(const Sexpr& e, const Reader& r) {
       r.Fail(e.line, "root-obj polynomial: bad power " + Show(e));
     }
     RationalPoly base = EvalPoly(e.items[1], r);
-    if (base.degree() * exponent > kMaxRootDegree) TooHigh(e, r);
+    if (base.degree() * exponent > kMaxRootDegree) TooLarge(e, r);
     return base.Pow(static_cast<int>(exponent));
   }
   RationalPoly acc = EvalPoly(e.items[1], r);
   if (op == "-" && e.items.size() == 2) return acc.Scaled(-1);
   for (size_t i = 2; i < e.items.size(); ++i) {
     RationalPoly arg = EvalPoly(e.items[i], r);
-    if (op == "*" && acc.degree() + arg.degree() > kMaxRootDegree) TooHigh(e, r);
+    if (op == "*" && acc.degree() + arg.degree() > kMaxRootDegree) TooLarge(e, r);
     if (op == "+") {
       acc = acc + arg;
     } else if (op == "-") {
@@ -235,9 +236,10 @@ Number EvalLibpolyAlgebraic(const Sexpr& e, const Reader& r) {
       r.Fail(e.line, "malformed algebraic number <" + e.text + ">");
     case LibpolyRoot::kNotOneRoot:
       r.Fail(e.line, "algebraic number <" + e.text + "> does not isolate one root");
-    case LibpolyRoot::kTooHigh:
-      r.Fail(e.line, "algebraic number of degree above " + std::to_string(kMaxRootDegree) +
-                         " (unsupported): <" + e.text + ">");
+    case LibpolyRoot::kTooLarge:
+      r.Fail(e.line, "algebraic number beyond degree " + std::to_string(kMaxRootDegree) + " or " +
+                         std::to_string(kMaxRootBits) + "-bit numbers (unsupported): <" + e.text +
+                         ">");
   }
   return {root, true};
 }
@@ -250,7 +252,9 @@ Number EvalRootObj(const Sexpr& e, const Reader& r) {
   if (e.items.size() != 3 || !IsInteger(e.items[2], 100000, &k) || k < 1) {
     r.Fail(e.line, "malformed root-obj " + Show(e));
   }
-  auto root = RealRoot(EvalPoly(e.items[1], r), static_cast<int>(k));
+  RationalPoly p = EvalPoly(e.items[1], r);
+  if (!WithinRootLimits(p)) TooLarge(e, r);
+  auto root = RealRoot(p, static_cast<int>(k));
   if (!root) r.Fail(e.line, "root-obj " + Show(e) + " has no such real root");
   return {*root, true};
 }
