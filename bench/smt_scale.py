@@ -35,7 +35,7 @@ usage: bench/smt_scale.py OUT_DIR [--sizes 50,100,200,500,1000] [--seeds 3] [--k
        [--encodings nra-paper,lra-faces,...] [--solvers z3,cvc5] [--timeout 30] [--max-step 2]
 The an-* tools must be on PATH.
 """
-import argparse, csv, json, math, os, shutil, statistics, subprocess, sys, time
+import argparse, csv, json, math, os, resource, shutil, statistics, subprocess, sys, time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ANSWER = {0: "sat", 1: "unsat", 2: "error", 3: "unknown/timeout"}
@@ -205,19 +205,22 @@ def solve_plan(d, label, tag, encoding, lazy, solver, query, a):
     if solver != "z3":
         cmd += ["--solver", solver]
     t0 = time.monotonic()
+    ru0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     try:
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=a.run_timeout)
         code = r.returncode
     except subprocess.TimeoutExpired:
         code = 3
     seconds = time.monotonic() - t0
+    ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (ru1.ru_utime + ru1.ru_stime) - (ru0.ru_utime + ru0.ru_stime)
     s = json.load(open(st)) if code == 0 and os.path.exists(st) else {}
     answer = {0: "sat", 1: "unsat", 2: "error"}.get(code, "unknown/timeout")
     verdict = "-"
     if code == 0:
         c = run(["an-check", "-q", mp, plan, "--inflate", str(a.inflate), "--start", start, "--goal", goal])
         verdict = "valid" if c.returncode == 0 else "INVALID (an-check): " + c.stderr.strip()
-    return dict(answer=answer, seconds=round(seconds, 3), check=verdict, steps_found=s.get("smt_steps", ""),
+    return dict(answer=answer, seconds=round(seconds, 3), cpu=round(cpu, 3), check=verdict, steps_found=s.get("smt_steps", ""),
                 minimal=s.get("smt_minimal", ""), queries=s.get("smt_queries", ""),
                 query_s=s.get("smt_median_query_seconds", ""), solver_s=s.get("smt_solver_seconds", ""),
                 rounds=s.get("smt_rounds", ""), obstacles=s.get("smt_obstacles", ""),
@@ -330,10 +333,11 @@ def write_plan_table(rows, a, f):
     f.write(f"Maps with {a.map_resolution:g} m cells (make_worlds_boxes.py --map-resolution); the planner's own "
             f"an-analyze cover (`cover` = its rectangle count), minimal-M search, --timeout {a.timeout:g} s per query, "
             f"whole run killed after {a.run_timeout:g} s. `run s`: the whole an-plan run (median over seeds, a run "
-            "without a plan counting as above the limit); `query s`: the median solver query of the solved runs "
+            "without a plan counting as above the limit); `cpu s`: its CPU time (user + system, the same median; "
+            "robust to a loaded machine, where wall time is not); `query s`: the median solver query of the solved runs "
             "(median over seeds); `M`: the M found; `rounds at M`: lazy rounds at that M; checked: plans that an-check accepted.\n\n")
-    f.write("| world | N | cover | planner | solver | solved | run s | query s | queries | M | rounds at M | checked |\n")
-    f.write("|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+    f.write("| world | N | cover | planner | solver | solved | run s | cpu s | query s | queries | M | rounds at M | checked |\n")
+    f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
     med = lambda v: f"{statistics.median(v):g}" if v else "-"
     for (kind, enc, solver, n), rs in sorted(groups.items(), key=lambda kv: (kv[0][0], kv[0][3], kv[0][1], kv[0][2])):
         times = [r["seconds"] if r["answer"] == "sat" else math.inf for r in rs]
@@ -342,8 +346,10 @@ def write_plan_table(rows, a, f):
         num = lambda key: [float(r[key]) for r in sat if r[key] != ""]
         cover = [float(r["obstacles"]) for r in rs if r["obstacles"] != ""]
         q = num("query_s")
+        cpus = [float(r.get("cpu", math.inf)) if r["answer"] == "sat" else math.inf for r in rs]
         f.write(f"| {kind} | {n} | {med(cover)} | {enc} | {solver} | {len(sat)}/{len(rs)} | "
-                f"{fmt_median(times, a.run_timeout)} | {(f'{statistics.median(q):.3f}' if q else '-')} | "
+                f"{fmt_median(times, a.run_timeout)} | {fmt_median(cpus, a.run_timeout)} | "
+                f"{(f'{statistics.median(q):.3f}' if q else '-')} | "
                 f"{med(num('queries'))} | {med(num('steps_found'))} | {med(num('rounds'))} | {ok}/{len(sat)} |\n")
 
 
