@@ -5,9 +5,10 @@
 
 #include "autonav/app/tool.h"
 #include "autonav/bench/job_list.h"
-#include "autonav/bench/result_row.h"
+#include "autonav/bench/row_stats.h"
 #include "autonav/bench/run_job.h"
 #include "autonav/bench/summary.h"
+#include "autonav/io/bench_results.h"
 #include "autonav/io/files.h"
 
 using autonav::core::ExitCode;
@@ -42,7 +43,7 @@ ExitCode Run(const autonav::app::Tool& tool, const Flags& f) {
   job.max_cells = tool.max_cells();
   bench::JobOutcome outcome = bench::RunJob(job);
   io::OutputFile out(f.output);
-  out.stream() << bench::FormatResultRow(outcome.row) << "\n";
+  out.stream() << io::FormatResultRow(outcome.row) << "\n";
   out.Commit();
   autonav::core::Stats stats;
   bench::AddRowStats(outcome.row, &stats);
@@ -55,9 +56,9 @@ ExitCode Run(const autonav::app::Tool& tool, const Flags& f) {
 }
 
 ExitCode Merge(const autonav::app::Tool& tool, const Flags& f) {
-  std::vector<bench::ResultRow> rows = bench::ReadResultFiles(f.inputs);
+  std::vector<io::ResultRow> rows = io::ReadResultFiles(f.inputs);
   io::OutputFile out(f.output);
-  bench::WriteResults(out.stream(), rows);
+  io::WriteResults(out.stream(), rows);
   out.Commit();
   autonav::core::Stats stats;
   stats.Set("rows", static_cast<long long>(rows.size()));
@@ -68,7 +69,7 @@ ExitCode Merge(const autonav::app::Tool& tool, const Flags& f) {
 }
 
 ExitCode Summary(const Flags& f) {
-  std::vector<bench::ResultRow> rows = bench::ReadResultFiles(f.inputs);
+  std::vector<io::ResultRow> rows = io::ReadResultFiles(f.inputs);
   std::vector<bench::SummaryLine> lines = bench::Summarize(rows, f.reference);
   io::OutputFile out(f.output);
   bench::WriteSummary(out.stream(), lines, f.reference);
@@ -123,7 +124,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return Run(tool, f);
     if (merge->parsed()) return Merge(tool, f);
     if (summary->parsed()) return Summary(f);
-    std::cout << bench::ResultHeader() << "\n";
+    std::cout << io::ResultHeader() << "\n";
     return ExitCode::kSuccess;
   });
 }

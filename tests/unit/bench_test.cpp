@@ -11,10 +11,10 @@
 #include "autonav/bench/job.h"
 #include "autonav/bench/job_list.h"
 #include "autonav/bench/queries.h"
-#include "autonav/bench/result_row.h"
 #include "autonav/bench/run_job.h"
 #include "autonav/bench/summary.h"
 #include "autonav/core/error.h"
+#include "autonav/io/bench_results.h"
 #include "error_of.h"
 
 namespace autonav::bench {
@@ -130,23 +130,6 @@ TEST(BenchJobTest, MakeJobsRefusesBadCombinations) {
             std::string::npos);
 }
 
-TEST(BenchQueriesTest, ReadsPairs) {
-  std::istringstream in(
-      "# name map start goal steps max_step inflate\n"
-      "\n"
-      "A-E maps/environment-1.yaml 1,1 9,9 8 2 0.2\n");
-  std::vector<BenchQuery> q = ReadPairs(in, "p.txt");
-  ASSERT_EQ(q.size(), 1u);
-  EXPECT_EQ(q[0].id, "A-E");
-  EXPECT_EQ(q[0].map, "maps/environment-1.yaml");
-  EXPECT_EQ(q[0].start, (core::Vec2{1, 1}));
-  EXPECT_EQ(q[0].goal, (core::Vec2{9, 9}));
-  EXPECT_EQ(q[0].max_step, 2);
-  EXPECT_EQ(q[0].inflate, 0.2);
-  std::istringstream bad("A maps/e.yaml 1,1 9 8 2 0.2\n");
-  EXPECT_EQ(ErrorOf([&] { ReadPairs(bad, "p.txt"); }), "p.txt:1: goal: expected X,Y, got '9'");
-}
-
 TEST(BenchQueriesTest, RandomQueriesAreSeededAndConnected) {
   std::string door = kData + "/maps/door.yaml";
   std::vector<BenchQuery> a = RandomQueries(door, 5, 7, 0.1);
@@ -211,57 +194,9 @@ TEST(BenchRunTest, StatusesOfOneJob) {
   EXPECT_NE(ErrorOf([&] { RunJob(job); }).find("cannot be a field"), std::string::npos);
 }
 
-TEST(BenchRowTest, RowsRoundTripAndHeadersAreSkipped) {
-  ResultRow r;
-  r.map = "maps/m.yaml";
-  r.query = "7";
-  r.planner = "astar";
-  r.repeat = 2;
-  r.start = {0.5, 1.25};
-  r.goal = {3, -4};
-  r.status = "ok";
-  r.length = 5.5;
-  r.optimum = 5.5;
-  r.ratio = 1;
-  r.seconds = 0.000123;
-  r.setup_seconds = 0.5;
-  r.expanded = 42;
-  r.peak_rss_kb = 4096;
-  std::string line = FormatResultRow(r);
-  EXPECT_EQ(line, "maps/m.yaml,7,astar,2,0.5,1.25,3,-4,ok,5.5,5.5,1,0.000123,0.5,42,4096");
-  ResultRow empty = r;
-  empty.status = "no-path";
-  empty.length = empty.ratio = empty.seconds = empty.setup_seconds = std::nullopt;
-  empty.expanded = empty.peak_rss_kb = std::nullopt;
-  std::istringstream in(ResultHeader() + "\n" + line + "\n\n" + ResultHeader() + "\n" +
-                        FormatResultRow(empty) + "\n");
-  std::vector<ResultRow> rows = ReadResults(in, "r.csv");
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(FormatResultRow(rows[0]), line);
-  EXPECT_EQ(FormatResultRow(rows[1]), FormatResultRow(empty));
-  EXPECT_FALSE(rows[1].length);
-
-  std::istringstream bad_status(line + "\n" +
-                                std::string(line).replace(line.find(",ok,"), 4, ",done,"));
-  EXPECT_EQ(ErrorOf([&] { ReadResults(bad_status, "r.csv"); }),
-            "r.csv:2: status: expected ok, no-path, invalid, timeout or error, got 'done'");
-  std::istringstream short_row("m,1,astar\n");
-  EXPECT_NE(ErrorOf([&] { ReadResults(short_row, "r.csv"); }).find("r.csv:1: expected 16 fields"),
-            std::string::npos);
-  std::istringstream bad_number(std::string(line).replace(line.find("5.5"), 3, "x"));
-  EXPECT_EQ(ErrorOf([&] { ReadResults(bad_number, "r.csv"); }),
-            "r.csv:1: length: expected a number, got 'x'");
-  std::istringstream repeat_0(std::string(line).replace(line.find(",2,"), 3, ",0,"));
-  EXPECT_EQ(ErrorOf([&] { ReadResults(repeat_0, "r.csv"); }),
-            "r.csv:1: repeat: expected a number from 1 to 1000000000, got '0'");
-  std::istringstream negative(std::string(line).replace(line.find(",42,"), 4, ",-1,"));
-  EXPECT_EQ(ErrorOf([&] { ReadResults(negative, "r.csv"); }),
-            "r.csv:1: expanded: expected a number from 0 up, got '-1'");
-}
-
-ResultRow Row(std::string planner, std::string query, std::string status, double length,
-              double seconds, int repeat = 1) {
-  ResultRow r;
+io::ResultRow Row(std::string planner, std::string query, std::string status, double length,
+                  double seconds, int repeat = 1) {
+  io::ResultRow r;
   r.map = "m";
   r.query = std::move(query);
   r.planner = std::move(planner);
@@ -282,7 +217,7 @@ TEST(BenchSummaryTest, Medians) {
 }
 
 TEST(BenchSummaryTest, PerMapAndPlanner) {
-  std::vector<ResultRow> rows = {
+  std::vector<io::ResultRow> rows = {
       // astar: three queries; q1's repeats take the median time (2 of 1, 2, 30).
       Row("astar", "q1", "ok", 10, 0.001), Row("astar", "q1", "ok", 10, 0.002, 2),
       Row("astar", "q1", "ok", 10, 0.030, 3), Row("astar", "q2", "ok", 12, 0.004),

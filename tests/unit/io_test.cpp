@@ -12,11 +12,13 @@
 
 #include "autonav/app/tool.h"
 #include "autonav/core/error.h"
+#include "autonav/io/bench_results.h"
 #include "autonav/io/files.h"
 #include "autonav/io/formula_header.h"
 #include "autonav/io/map_io.h"
 #include "autonav/io/movingai.h"
 #include "autonav/io/obstacles_csv.h"
+#include "autonav/io/pairs_file.h"
 #include "autonav/io/param_file.h"
 #include "autonav/io/pgm.h"
 #include "autonav/io/rational.h"
@@ -333,6 +335,73 @@ TEST(ResourceLimitTest, GridsCostOneBytePerCell) {
   grid::Map map(300, 200, 0.05, {0, 0});
   EXPECT_EQ(map.cells().size(), 60000u);
   EXPECT_EQ(map.cells().capacity() * sizeof(grid::Cell), 60000u);
+}
+
+TEST(BenchResultsTest, RowsRoundTripAndHeadersAreSkipped) {
+  ResultRow r;
+  r.map = "maps/m.yaml";
+  r.query = "7";
+  r.planner = "astar";
+  r.repeat = 2;
+  r.start = {0.5, 1.25};
+  r.goal = {3, -4};
+  r.status = "ok";
+  r.length = 5.5;
+  r.optimum = 5.5;
+  r.ratio = 1;
+  r.seconds = 0.000123;
+  r.setup_seconds = 0.5;
+  r.expanded = 42;
+  r.peak_rss_kb = 4096;
+  std::string line = FormatResultRow(r);
+  EXPECT_EQ(line, "maps/m.yaml,7,astar,2,0.5,1.25,3,-4,ok,5.5,5.5,1,0.000123,0.5,42,4096");
+  ResultRow empty = r;
+  empty.status = "no-path";
+  empty.length = empty.ratio = empty.seconds = empty.setup_seconds = std::nullopt;
+  empty.expanded = empty.peak_rss_kb = std::nullopt;
+  std::istringstream in(ResultHeader() + "\n" + line + "\n\n" + ResultHeader() + "\n" +
+                        FormatResultRow(empty) + "\n");
+  std::vector<ResultRow> rows = ReadResults(in, "r.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(FormatResultRow(rows[0]), line);
+  EXPECT_EQ(FormatResultRow(rows[1]), FormatResultRow(empty));
+  EXPECT_FALSE(rows[1].length);
+
+  std::istringstream bad_status(line + "\n" +
+                                std::string(line).replace(line.find(",ok,"), 4, ",done,"));
+  EXPECT_EQ(ErrorOf([&] { ReadResults(bad_status, "r.csv"); }),
+            "r.csv:2: status: expected ok, no-path, invalid, timeout or error, got 'done'");
+  std::istringstream short_row("m,1,astar\n");
+  EXPECT_NE(ErrorOf([&] { ReadResults(short_row, "r.csv"); }).find("r.csv:1: expected 16 fields"),
+            std::string::npos);
+  std::istringstream bad_number(std::string(line).replace(line.find("5.5"), 3, "x"));
+  EXPECT_EQ(ErrorOf([&] { ReadResults(bad_number, "r.csv"); }),
+            "r.csv:1: length: expected a number, got 'x'");
+  std::istringstream repeat_0(std::string(line).replace(line.find(",2,"), 3, ",0,"));
+  EXPECT_EQ(ErrorOf([&] { ReadResults(repeat_0, "r.csv"); }),
+            "r.csv:1: repeat: expected a number from 1 to 1000000000, got '0'");
+  std::istringstream negative(std::string(line).replace(line.find(",42,"), 4, ",-1,"));
+  EXPECT_EQ(ErrorOf([&] { ReadResults(negative, "r.csv"); }),
+            "r.csv:1: expanded: expected a number from 0 up, got '-1'");
+}
+
+TEST(PairsFileTest, ReadsPairs) {
+  std::istringstream in(
+      "# name map start goal steps max_step inflate\n"
+      "\n"
+      "A-E maps/environment-1.yaml 1,1 9,9 8 2 0.2\n");
+  std::vector<PairsQuery> q = ReadPairs(in, "p.txt");
+  ASSERT_EQ(q.size(), 1u);
+  EXPECT_EQ(q[0].name, "A-E");
+  EXPECT_EQ(q[0].map, "maps/environment-1.yaml");
+  EXPECT_EQ(q[0].start, (core::Vec2{1, 1}));
+  EXPECT_EQ(q[0].goal, (core::Vec2{9, 9}));
+  EXPECT_EQ(q[0].steps, 8);
+  EXPECT_EQ(q[0].max_step, 2);
+  EXPECT_EQ(q[0].line, 3);
+  EXPECT_EQ(q[0].inflate, 0.2);
+  std::istringstream bad("A maps/e.yaml 1,1 9 8 2 0.2\n");
+  EXPECT_EQ(ErrorOf([&] { ReadPairs(bad, "p.txt"); }), "p.txt:1: goal: expected X,Y, got '9'");
 }
 
 }  // namespace

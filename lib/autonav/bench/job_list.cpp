@@ -6,8 +6,8 @@
 
 #include "autonav/app/checks.h"
 #include "autonav/bench/queries.h"
-#include "autonav/bench/result_row.h"
 #include "autonav/core/error.h"
+#include "autonav/io/bench_results.h"
 #include "autonav/plan/plan.h"
 
 namespace autonav::bench {
@@ -48,7 +48,7 @@ std::vector<BenchQuery> Queries(const JobsOptions& o) {
     for (BenchQuery& q : more) queries.push_back(std::move(q));
   };
   for (const std::string& s : o.scens) add(ScenarioQueries(s, "", o.max_cells));
-  for (const std::string& p : o.pairs) add(ReadPairsFile(p));
+  for (const std::string& p : o.pairs) add(PairsQueries(p));
   for (const std::string& m : o.maps)
     add(RandomQueries(m, o.random, o.seed, o.inflate, o.max_cells));
   return queries;
@@ -93,8 +93,8 @@ std::vector<Job> MakeJobs(const JobsOptions& o) {
   std::vector<Params> params = PlannerParams(o);
   std::vector<Job> jobs;
   for (const BenchQuery& q : Queries(o)) {
-    CheckCsvField("map path", q.map);
-    CheckCsvField("query id", q.id);
+    io::CheckCsvField("map path", q.map);
+    io::CheckCsvField("query id", q.id);
     for (size_t k = 0; k < o.algos.size(); ++k) {
       Job job;
       job.map = o.absolute ? std::filesystem::absolute(q.map).lexically_normal().string() : q.map;

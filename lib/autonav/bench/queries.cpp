@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/bench/queries.h"
 
-#include <cmath>
-#include <fstream>
-#include <sstream>
 #include <tuple>
 
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
-#include "autonav/io/files.h"
 #include "autonav/io/map_io.h"
 #include "autonav/io/movingai_scen.h"
+#include "autonav/io/pairs_file.h"
 #include "autonav/plan/grid_graph.h"
 #include "autonav/sim/random.h"
 
@@ -85,50 +82,19 @@ std::vector<BenchQuery> ScenarioQueries(const std::string& scen_path, const std:
   return queries;
 }
 
-std::vector<BenchQuery> ReadPairs(std::istream& in, const std::string& source) {
+std::vector<BenchQuery> PairsQueries(const std::string& path) {
   std::vector<BenchQuery> queries;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    std::istringstream fields(line);
-    std::vector<std::string> f;
-    for (std::string w; fields >> w;) f.push_back(w);
-    if (f.empty() || f[0][0] == '#') continue;
-    auto fail = [&](const std::string& what) { throw core::InputError(source, n, what); };
-    if (f.size() != 7) {
-      fail("expected 7 fields (name map start goal steps max_step inflate), got " +
-           std::to_string(f.size()));
-    }
+  for (const io::PairsQuery& p : io::ReadPairsFile(path)) {
     BenchQuery q;
-    q.id = f[0];
-    q.map = f[1];
-    double start[2], goal[2], max_step, inflate;
-    if (!core::ParseNumberList(f[2], 2, start)) fail("start: expected X,Y, got '" + f[2] + "'");
-    if (!core::ParseNumberList(f[3], 2, goal)) fail("goal: expected X,Y, got '" + f[3] + "'");
-    double steps;
-    if (!core::ParseDouble(f[4], &steps) || steps < 1 || steps != std::floor(steps)) {
-      fail("steps: expected a whole number >= 1, got '" + f[4] + "'");
-    }
-    if (!core::ParseDouble(f[5], &max_step) || !(max_step > 0)) {
-      fail("max_step: expected a positive number, got '" + f[5] + "'");
-    }
-    if (!core::ParseDouble(f[6], &inflate) || inflate < 0) {
-      fail("inflate: expected a number >= 0, got '" + f[6] + "'");
-    }
-    q.start = {start[0], start[1]};
-    q.goal = {goal[0], goal[1]};
-    q.max_step = max_step;
-    q.inflate = inflate;
+    q.id = p.name;
+    q.map = p.map;
+    q.start = p.start;
+    q.goal = p.goal;
+    q.max_step = p.max_step;
+    q.inflate = p.inflate;
     queries.push_back(q);
   }
-  if (queries.empty()) {
-    throw core::InputError(source, 0, "no queries (name map start goal steps max_step inflate)");
-  }
   return queries;
-}
-
-std::vector<BenchQuery> ReadPairsFile(const std::string& path) {
-  io::InputFile in(path);
-  return ReadPairs(in.stream(), path);
 }
 
 std::vector<BenchQuery> RandomQueries(const std::string& map_path, int count, uint64_t seed,

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cstdint>
-#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,12 +29,9 @@ struct BenchQuery {
 std::vector<BenchQuery> ScenarioQueries(const std::string& scen_path, const std::string& map_path,
                                         long long max_cells = io::kDefaultMaxCells);
 
-// A pairs file of bench/ (`name map start goal steps max_step inflate` per line, '#' comments,
-// blank lines skipped; `steps`, lra-faces' smallest M, must be a whole number >= 1 but is not
-// used). A file without queries and every malformed line are core::InputErrors naming the source
-// (and line).
-std::vector<BenchQuery> ReadPairs(std::istream& in, const std::string& source);
-std::vector<BenchQuery> ReadPairsFile(const std::string& path);
+// The queries of a pairs file of bench/ (io::ReadPairsFile: every malformed line and a file
+// without queries are core::InputErrors), ids the pairs' names; `steps` is not used.
+std::vector<BenchQuery> PairsQueries(const std::string& path);
 
 // `count` seeded queries on the map at `map_path`: start and goal drawn uniformly from the free
 // nodes of its grid for a robot of radius `inflate` (an-plan's default grid), redrawn until both

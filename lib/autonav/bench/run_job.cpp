@@ -53,7 +53,7 @@ void RunClassic(const Job& job, const grid::Map& map, JobOutcome* out) {
   double analyze_s = SecondsSince(t0);
   plan::RunResult run = plan::Run(o, {&map, obstacles ? &*obstacles : nullptr});
   const plan::PlanResult& r = run.result;
-  ResultRow& row = out->row;
+  io::ResultRow& row = out->row;
   row.status = StatusOf(r.status);
   if (r.status == plan::Status::kSolved) row.length = r.length;
   row.expanded = r.expansions;
@@ -72,7 +72,7 @@ void RunSmt(const Job& job, const grid::Map& map, JobOutcome* out) {
   if (!(planner.options().max_step > 0)) {
     throw core::UsageError("smt needs --max-step V > 0 (metres per move)");
   }
-  ResultRow& row = out->row;
+  io::ResultRow& row = out->row;
   auto t0 = Clock::now();
   planner.SetMap(map, job.inflate, true);
   row.setup_seconds = SecondsSince(t0);
@@ -132,12 +132,12 @@ Job RunFlags::Finish() const {
 }
 
 JobOutcome RunJob(const Job& job) {
-  CheckCsvField("map path", job.map);
-  CheckCsvField("query id", job.query);
+  io::CheckCsvField("map path", job.map);
+  io::CheckCsvField("query id", job.query);
   plan::ConfigurePlanner(job.algo, job.params);  // unknown names and keys fail before reading
   grid::Map map = io::ReadMap(job.map, job.max_cells);
   JobOutcome out;
-  ResultRow& row = out.row;
+  io::ResultRow& row = out.row;
   row.map = job.map;
   row.query = job.query;
   row.planner = job.algo;

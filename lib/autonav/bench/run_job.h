@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "autonav/bench/job.h"
-#include "autonav/bench/result_row.h"
+#include "autonav/io/bench_results.h"
 
 namespace autonav::bench {
 
@@ -28,7 +28,7 @@ struct RunFlags {
 
 // One job's row, and for the statuses invalid, timeout and error one line saying why.
 struct JobOutcome {
-  ResultRow row;
+  io::ResultRow row;
   std::string note;
 };
 

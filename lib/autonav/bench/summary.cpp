@@ -22,10 +22,10 @@ struct QueryResult {
   std::optional<double> seconds, setup_seconds, length, expanded, optimum;
 };
 
-QueryResult Combine(const std::vector<const ResultRow*>& rows) {
+QueryResult Combine(const std::vector<const io::ResultRow*>& rows) {
   QueryResult q;
   std::vector<double> seconds, setup, length, expanded;
-  for (const ResultRow* r : rows) {
+  for (const io::ResultRow* r : rows) {
     q.solved = q.solved && r->status == "ok";
     if (r->seconds) seconds.push_back(*r->seconds);
     if (r->setup_seconds) setup.push_back(*r->setup_seconds);
@@ -50,7 +50,7 @@ std::optional<double> Ratio(double length, std::optional<double> reference) {
 // The reference planner's length per (map, query).
 std::map<Key, double> ReferenceLengths(
     const std::map<std::tuple<std::string, std::string, std::string>,
-                   std::vector<const ResultRow*>>& groups,
+                   std::vector<const io::ResultRow*>>& groups,
     const std::string& reference) {
   std::map<Key, double> lengths;
   std::set<std::string> planners;
@@ -84,12 +84,12 @@ std::optional<double> Median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-std::vector<SummaryLine> Summarize(const std::vector<ResultRow>& rows,
+std::vector<SummaryLine> Summarize(const std::vector<io::ResultRow>& rows,
                                    const std::string& reference) {
-  std::map<std::tuple<std::string, std::string, std::string>, std::vector<const ResultRow*>>
+  std::map<std::tuple<std::string, std::string, std::string>, std::vector<const io::ResultRow*>>
       groups;  // (map, planner, query) -> its repeats
   std::map<Key, long long> peak_rss;
-  for (const ResultRow& r : rows) {
+  for (const io::ResultRow& r : rows) {
     groups[{r.map, r.planner, r.query}].push_back(&r);
     if (r.peak_rss_kb) {
       long long& m = peak_rss[{r.map, r.planner}];

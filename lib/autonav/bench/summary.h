@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "autonav/bench/result_row.h"
+#include "autonav/io/bench_results.h"
 
 namespace autonav::bench {
 
@@ -30,7 +30,7 @@ struct SummaryLine {
 // "optimum" (the optimum column: MovingAI's published lengths) or a planner's name (its length
 // on the same map and query, e.g. visgraph's exact Euclidean optimum); a query without a
 // reference length has no ratio. An unknown planner name is a core::UsageError.
-std::vector<SummaryLine> Summarize(const std::vector<ResultRow>& rows,
+std::vector<SummaryLine> Summarize(const std::vector<io::ResultRow>& rows,
                                    const std::string& reference = "optimum");
 
 // A Markdown table: map | planner | solved | median ms | median setup ms | median ratio |
