@@ -6,6 +6,7 @@
 #include <new>
 #include <sstream>
 
+#include "autonav/app/checks.h"
 #include "autonav/core/format.h"
 #include "autonav/io/files.h"
 #include "autonav/io/stats_json.h"
@@ -32,7 +33,7 @@ void Tool::AddMapLimit(CLI::App* app) {
       ->add_option("--max-cells", max_cells_,
                    "Refuse maps of more cells than this (before reading their pixels)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(AtLeast(1));
 }
 
 int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body) {
