@@ -9,28 +9,11 @@
 #include "autonav/io/movingai_scen.h"
 #include "autonav/io/pairs_file.h"
 #include "autonav/plan/grid_graph.h"
+#include "autonav/plan/scenario_run.h"
 #include "autonav/sim/random.h"
 
 namespace autonav::bench {
 namespace {
-
-// The same checks as an-plan --scen: the query's map size, and a free start and goal.
-void CheckScenQuery(const io::ScenQuery& q, const grid::Map& map, const std::string& source,
-                    const std::string& map_name) {
-  auto fail = [&](const std::string& what) { throw core::InputError(source, q.line, what); };
-  if (q.map_width != map.width() || q.map_height != map.height()) {
-    fail("query is for a " + std::to_string(q.map_width) + "x" + std::to_string(q.map_height) +
-         " map but " + map_name + " is " + std::to_string(map.width()) + "x" +
-         std::to_string(map.height()));
-  }
-  for (auto [what, x, y] :
-       {std::tuple{"start", q.start_x, q.start_y}, std::tuple{"goal", q.goal_x, q.goal_y}}) {
-    std::string at = std::string(what) + " (" + std::to_string(x) + ", " + std::to_string(y) + ")";
-    if (x >= map.width() || y >= map.height()) fail(at + " lies outside " + map_name);
-    if (map.at(x, map.height() - 1 - y) != grid::Cell::kFree)
-      fail(at + " is blocked in " + map_name);
-  }
-}
 
 // Connected regions of the free nodes (4-neighbours: without corner cutting, an 8-connected
 // grid joins exactly the nodes that 4-neighbour steps join). -1 for blocked nodes.
@@ -70,7 +53,7 @@ std::vector<BenchQuery> ScenarioQueries(const std::string& scen_path, const std:
   grid::Map map = io::ReadMap(map_name, max_cells);
   std::vector<BenchQuery> queries;
   for (const io::ScenQuery& q : scenario.queries) {
-    CheckScenQuery(q, map, scenario.source, map_name);
+    plan::CheckScenQuery(q, map, scenario.source, map_name);
     BenchQuery b;
     b.map = map_name;
     b.id = std::to_string(queries.size());

@@ -16,22 +16,6 @@ namespace {
 // MovingAI counts rows from the top; the grid counts them from the bottom.
 int GridRow(const grid::Map& map, int y) { return map.height() - 1 - y; }
 
-void CheckQuery(const io::ScenQuery& q, const grid::Map& map, const std::string& source,
-                const std::string& map_name) {
-  auto fail = [&](const std::string& what) { throw core::InputError(source, q.line, what); };
-  if (q.map_width != map.width() || q.map_height != map.height()) {
-    fail("query is for a " + std::to_string(q.map_width) + "x" + std::to_string(q.map_height) +
-         " map but " + map_name + " is " + std::to_string(map.width()) + "x" +
-         std::to_string(map.height()));
-  }
-  for (auto [what, x, y] :
-       {std::tuple{"start", q.start_x, q.start_y}, std::tuple{"goal", q.goal_x, q.goal_y}}) {
-    std::string at = std::string(what) + " (" + std::to_string(x) + ", " + std::to_string(y) + ")";
-    if (x >= map.width() || y >= map.height()) fail(at + " lies outside " + map_name);
-    if (map.at(x, GridRow(map, y)) != grid::Cell::kFree) fail(at + " is blocked in " + map_name);
-  }
-}
-
 // One timed query; bfs is also checked against the fewest steps (outside the timing).
 io::ScenResult RunQuery(Planner& planner, const GridGraph& graph, const io::ScenQuery& q,
                         double tolerance, bool bfs) {
@@ -59,9 +43,25 @@ io::ScenResult RunQuery(Planner& planner, const GridGraph& graph, const io::Scen
 
 }  // namespace
 
+void CheckScenQuery(const io::ScenQuery& q, const grid::Map& map, const std::string& source,
+                    const std::string& map_name) {
+  auto fail = [&](const std::string& what) { throw core::InputError(source, q.line, what); };
+  if (q.map_width != map.width() || q.map_height != map.height()) {
+    fail("query is for a " + std::to_string(q.map_width) + "x" + std::to_string(q.map_height) +
+         " map but " + map_name + " is " + std::to_string(map.width()) + "x" +
+         std::to_string(map.height()));
+  }
+  for (auto [what, x, y] :
+       {std::tuple{"start", q.start_x, q.start_y}, std::tuple{"goal", q.goal_x, q.goal_y}}) {
+    std::string at = std::string(what) + " (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+    if (x >= map.width() || y >= map.height()) fail(at + " lies outside " + map_name);
+    if (map.at(x, GridRow(map, y)) != grid::Cell::kFree) fail(at + " is blocked in " + map_name);
+  }
+}
+
 ScenarioReport RunScenario(const ScenarioOptions& options, const io::Scenario& scenario,
                            const grid::Map& map, const std::string& map_name) {
-  for (const io::ScenQuery& q : scenario.queries) CheckQuery(q, map, scenario.source, map_name);
+  for (const io::ScenQuery& q : scenario.queries) CheckScenQuery(q, map, scenario.source, map_name);
   std::unique_ptr<Planner> planner = ConfigurePlanner(options.algo, options.params);
   if (planner->uses_obstacles()) {
     throw core::UsageError(options.algo + " plans among rectangles, not on a MovingAI grid");

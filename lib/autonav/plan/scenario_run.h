@@ -34,6 +34,11 @@ struct ScenarioReport {
   double mean_expanded() const { return queries ? double(total_expanded) / queries : 0; }
 };
 
+// Throws core::InputError (naming `source` and the query's line) unless the query is for a map
+// of `map`'s size and its start and goal are free cells of it. `map_name` names the map.
+void CheckScenQuery(const io::ScenQuery& q, const grid::Map& map, const std::string& source,
+                    const std::string& map_name);
+
 // Runs the scenario on `map` (its MovingAI grid, `map_name` for messages). A query whose size,
 // start or goal does not fit the map is a core::InputError naming the scenario line. bfs is also
 // checked against an independent fewest-steps search (not timed).
