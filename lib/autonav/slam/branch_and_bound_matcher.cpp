@@ -2,8 +2,10 @@
 #include "autonav/slam/branch_and_bound_matcher.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
+#include <limits>
 
 namespace autonav::slam {
 namespace {
@@ -26,8 +28,29 @@ void WindowMax(const uint8_t* in, int n, int w, int stride_in, uint8_t* out, int
 
 // The rotated scans of the search: one per angular step, with each point's base-grid cell.
 struct DiscreteScan {
-  double angle;  // offset from the initial heading
+  double angle = 0;  // offset from the initial heading
   std::vector<int> i, j;
+  // With a pyramid (Index): each point's index into a level's data(), and the box of stored
+  // columns and rows the points fall in, so that a candidate wholly inside the stored box is
+  // scored without a bounds test per point (this loop is most of the SLAM's run time).
+  std::vector<int> index, column, row;
+  int column_min = 0, column_max = 0, row_min = 0, row_max = 0;
+
+  void Index(const PrecomputationGrid& layout) {
+    index.resize(i.size());
+    column.resize(i.size());
+    row.resize(i.size());
+    column_min = row_min = std::numeric_limits<int>::max();
+    column_max = row_max = std::numeric_limits<int>::min();
+    for (size_t k = 0; k < i.size(); ++k) {
+      const int c = layout.Column(i[k]), r = layout.Row(j[k]);
+      column_min = std::min(column_min, c), column_max = std::max(column_max, c);
+      row_min = std::min(row_min, r), row_max = std::max(row_max, r);
+      index[k] = r * layout.width() + c;
+      column[k] = c;
+      row[k] = r;
+    }
+  }
 };
 
 std::vector<DiscreteScan> DiscretizeScans(const ProbabilityGrid& grid,
@@ -38,7 +61,8 @@ std::vector<DiscreteScan> DiscretizeScans(const ProbabilityGrid& grid,
   const int angles = static_cast<int>(std::ceil(options.angular_window / step));
   std::vector<DiscreteScan> scans;
   for (int a = -angles; a <= angles; ++a) {
-    DiscreteScan scan{a * step, {}, {}};
+    DiscreteScan scan;
+    scan.angle = a * step;
     const core::Pose2 pose{initial.x, initial.y, initial.theta + scan.angle};
     for (const core::Vec2& p : points) {
       int i, j;
@@ -64,6 +88,32 @@ double Score(const DiscreteScan& scan, int dx, int dy, At&& at) {
   return static_cast<double>(sum) / (255.0 * static_cast<double>(scan.i.size()));
 }
 
+// The same score on one pyramid level, from the scan's precomputed indices.
+double Score(const DiscreteScan& scan, int dx, int dy, const PrecomputationGrid& level) {
+  const uint8_t* cells = level.data();
+  const int shift = dy * level.width() + dx;
+  long sum = 0;
+  if (scan.column_min + dx >= 0 && scan.row_min + dy >= 0 && scan.column_max + dx < level.width() &&
+      scan.row_max + dy < level.height()) {
+    for (int index : scan.index) sum += cells[index + shift];
+  } else {
+    // Partly outside the stored box (common: the loop-closure window is wider than a submap).
+    const auto width = static_cast<unsigned>(level.width());
+    const auto height = static_cast<unsigned>(level.height());
+    for (size_t k = 0; k < scan.index.size(); ++k)
+      if (static_cast<unsigned>(scan.column[k] + dx) < width &&
+          static_cast<unsigned>(scan.row[k] + dy) < height)
+        sum += cells[scan.index[k] + shift];
+  }
+  return static_cast<double>(sum) / (255.0 * static_cast<double>(scan.index.size()));
+}
+
+bool Better(const Candidate& a, const Candidate& b) {
+  if (a.score != b.score) return a.score > b.score;
+  if (a.scan != b.scan) return a.scan < b.scan;  // ties: a fixed order, for determinism
+  return a.dx != b.dx ? a.dx < b.dx : a.dy < b.dy;
+}
+
 ScanMatch ToMatch(const ProbabilityGrid& grid, const core::Pose2& initial, const DiscreteScan& scan,
                   const Candidate& c) {
   return {{initial.x + c.dx * grid.resolution(), initial.y + c.dy * grid.resolution(),
@@ -78,61 +128,66 @@ struct Search {
   double best_score;
   std::optional<Candidate> best;
 
-  void Branch(std::vector<Candidate> candidates, int depth) {
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-      if (a.score != b.score) return a.score > b.score;
-      if (a.scan != b.scan) return a.scan < b.scan;  // ties: a fixed order, for determinism
-      return a.dx != b.dx ? a.dx < b.dx : a.dy < b.dy;
-    });
-    for (const Candidate& c : candidates) {
-      if (c.score <= best_score) return;  // sorted: nothing later can beat the best
+  // Candidates [begin, end) at `depth`, sorted best first.
+  void Branch(const Candidate* begin, const Candidate* end, int depth) {
+    for (const Candidate* c = begin; c != end; ++c) {
+      if (c->score <= best_score) return;  // sorted: nothing later can beat the best
       if (depth == 0) {
-        best_score = c.score;
-        best = c;
+        best_score = c->score;
+        best = *c;
         continue;
       }
       const int half = 1 << (depth - 1);
       const PrecomputationGrid& level = stack.levels[depth - 1];
-      std::vector<Candidate> children;
+      std::array<Candidate, 4> children;
+      int count = 0;
       for (int ox : {0, half}) {
         for (int oy : {0, half}) {
-          int dx = c.dx + ox, dy = c.dy + oy;
+          int dx = c->dx + ox, dy = c->dy + oy;
           if (dx > cells || dy > cells) continue;
-          double s = Score(scans[c.scan], dx, dy, [&](int i, int j) { return level.at(i, j); });
-          children.push_back({c.scan, dx, dy, s});
+          children[count++] = {c->scan, dx, dy, Score(scans[c->scan], dx, dy, level)};
         }
       }
-      Branch(std::move(children), depth - 1);
+      // Insertion sort: std::sort on four elements trips GCC's -Warray-bounds.
+      for (int a = 1; a < count; ++a)
+        for (int b = a; b > 0 && Better(children[b], children[b - 1]); --b)
+          std::swap(children[b], children[b - 1]);
+      Branch(children.data(), children.data() + count, depth - 1);
     }
   }
 };
 
 }  // namespace
 
-PrecomputationGrid::PrecomputationGrid(const ProbabilityGrid& grid, int depth) {
+PrecomputationGrid::PrecomputationGrid(const ProbabilityGrid& grid, int depth, int pad) {
   const int w = 1 << depth;
   int i1, j1;
   grid.KnownBounds(&i0_, &j0_, &i1, &j1);
   const int known_width = i1 - i0_, known_height = j1 - j0_;
-  pad_ = w - 1;
-  width_ = known_width + w - 1;
-  height_ = known_height + w - 1;
+  pad_ = std::max(pad, w - 1);
+  width_ = known_width + pad_;
+  height_ = known_height + pad_;
+  // The window maximum for base offset k ∈ [−(w − 1), n) is stored at k + pad_.
+  const int skip = pad_ - (w - 1);
   std::vector<uint8_t> base(static_cast<size_t>(known_width) * known_height);
   for (int j = 0; j < known_height; ++j)
     for (int i = 0; i < known_width; ++i)
       base[static_cast<size_t>(j) * known_width + i] =
           grid.IsKnown(i + i0_, j + j0_) ? ToByte(grid.Probability(i + i0_, j + j0_)) : 0;
   // Rows first, then columns: the max over a w × w box.
-  std::vector<uint8_t> rows(static_cast<size_t>(width_) * known_height);
+  std::vector<uint8_t> rows(static_cast<size_t>(width_) * known_height, 0);
   for (int j = 0; j < known_height; ++j)
     WindowMax(&base[static_cast<size_t>(j) * known_width], known_width, w, 1,
-              &rows[static_cast<size_t>(j) * width_], 1);
+              &rows[static_cast<size_t>(j) * width_ + skip], 1);
   cells_.assign(static_cast<size_t>(width_) * height_, 0);
-  for (int i = 0; i < width_; ++i) WindowMax(&rows[i], known_height, w, width_, &cells_[i], width_);
+  for (int i = 0; i < width_; ++i)
+    WindowMax(&rows[i], known_height, w, width_, &cells_[static_cast<size_t>(skip) * width_ + i],
+              width_);
 }
 
 PrecomputationStack::PrecomputationStack(const ProbabilityGrid& grid, int max_depth) {
-  for (int d = 0; d < max_depth; ++d) levels.emplace_back(grid, d);
+  const int pad = max_depth > 0 ? (1 << (max_depth - 1)) - 1 : 0;
+  for (int d = 0; d < max_depth; ++d) levels.emplace_back(grid, d, pad);
 }
 
 std::optional<ScanMatch> MatchBranchAndBound(const ProbabilityGrid& grid,
@@ -141,7 +196,8 @@ std::optional<ScanMatch> MatchBranchAndBound(const ProbabilityGrid& grid,
                                              const core::Pose2& initial, double min_score,
                                              const BranchAndBoundOptions& options) {
   if (points.empty() || stack.levels.empty()) return std::nullopt;
-  const std::vector<DiscreteScan> scans = DiscretizeScans(grid, points, initial, options);
+  std::vector<DiscreteScan> scans = DiscretizeScans(grid, points, initial, options);
+  for (DiscreteScan& scan : scans) scan.Index(stack.levels[0]);
   const int cells = static_cast<int>(std::ceil(options.linear_window / grid.resolution()));
   const int depth = static_cast<int>(stack.levels.size()) - 1;
   const int w = 1 << depth;
@@ -150,10 +206,10 @@ std::optional<ScanMatch> MatchBranchAndBound(const ProbabilityGrid& grid,
   for (int s = 0; s < static_cast<int>(scans.size()); ++s)
     for (int dx = -cells; dx <= cells; dx += w)
       for (int dy = -cells; dy <= cells; dy += w)
-        candidates.push_back(
-            {s, dx, dy, Score(scans[s], dx, dy, [&](int i, int j) { return top.at(i, j); })});
+        candidates.push_back({s, dx, dy, Score(scans[s], dx, dy, top)});
+  std::sort(candidates.begin(), candidates.end(), Better);
   Search search{stack, scans, cells, min_score - 1e-12, std::nullopt};
-  search.Branch(std::move(candidates), depth);
+  search.Branch(candidates.data(), candidates.data() + candidates.size(), depth);
   if (!search.best) return std::nullopt;
   return ToMatch(grid, initial, scans[search.best->scan], *search.best);
 }
