@@ -11,6 +11,7 @@
 #include "autonav/io/scan_log.h"
 #include "autonav/slam/branch_and_bound_matcher.h"
 #include "autonav/slam/correlative_matcher.h"
+#include "autonav/slam/pose_graph.h"
 #include "autonav/slam/pose_graph_optimizer.h"
 #include "autonav/slam/probability_grid.h"
 #include "autonav/slam/range_inserter.h"
@@ -313,6 +314,29 @@ TEST(PoseGraphOptimizer, HuberExposesAFalseLoopClosure) {
   edges.pop_back();
   OptimizePoseGraph(&robust, edges, 0, {1, 200, 1e-12});
   EXPECT_LT(worst_error(robust), 1e-4);
+}
+
+TEST(PoseGraph, ANodeCountsTowardsLoopSearchesByItsNovelty) {
+  RangeInserter inserter(0.55, 0.49);
+  ActiveSubmaps submaps(10, 0.05, inserter);
+  PoseGraphOptions options;  // novelty 0.5 m, 0.35 rad
+  PoseGraph graph(options, submaps);
+  graph.AddNode(0, {0, 0, 0}, {}, {});
+  graph.AddNode(1, {0.05, 0, 0}, {}, {});      // 5 cm on: a tenth of a fresh view
+  graph.AddNode(2, {1.05, 0, 0}, {}, {});      // 1 m on: a whole one
+  graph.AddNode(3, {1.05, 0, 0.175}, {}, {});  // half of novelty_angle
+  graph.AddNode(4, {1.05, 0, 0.175}, {}, {});  // standing still: the floor
+  const auto& n = graph.nodes();
+  EXPECT_DOUBLE_EQ(n[0].novelty, 1);
+  EXPECT_NEAR(n[1].novelty, 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(n[2].novelty, 1);
+  EXPECT_NEAR(n[3].novelty, 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(n[4].novelty, 0.05);
+  options.novelty_distance = 0;  // off: every node counts fully
+  PoseGraph off(options, submaps);
+  off.AddNode(0, {0, 0, 0}, {}, {});
+  off.AddNode(1, {0.05, 0, 0}, {}, {});
+  EXPECT_DOUBLE_EQ(off.nodes()[1].novelty, 1);
 }
 
 TEST(Slam, AnInjectedFalseLoopClosureIsRemovedAndTheMapKept) {

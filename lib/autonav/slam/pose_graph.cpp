@@ -29,7 +29,7 @@ bool PoseGraph::Sampled(double ratio) {
 void PoseGraph::AddNode(double t, const core::Pose2& local, std::vector<core::Vec2> points,
                         const std::vector<int>& submaps) {
   const int id = static_cast<int>(nodes_.size());
-  nodes_.push_back({t, local, LocalToGlobal(local), std::move(points), submaps});
+  nodes_.push_back({t, local, LocalToGlobal(local), std::move(points), submaps, Novelty(local)});
   for (int s : submaps) {
     if (!submap_global_.count(s)) submap_global_[s] = LocalToGlobal(submaps_.all()[s]->local_pose);
     constraints_.push_back({Constraint::Kind::kIntra, s, id,
@@ -42,6 +42,15 @@ void PoseGraph::AddNode(double t, const core::Pose2& local, std::vector<core::Ve
   SearchSampled(pairs, options_.max_searches_per_node);
   if (++nodes_since_optimization_ >= options_.optimize_every)
     Optimize(options_.optimizer.max_iterations, false);
+}
+
+double PoseGraph::Novelty(const core::Pose2& local) const {
+  if (nodes_.empty() || options_.novelty_distance <= 0 || options_.novelty_angle <= 0) return 1;
+  const core::Pose2 d = core::Between(nodes_.back().local, local);
+  const double novelty = std::max(std::hypot(d.x, d.y) / options_.novelty_distance,
+                                  std::abs(d.theta) / options_.novelty_angle);
+  // A floor, so that a node is never out of the search altogether.
+  return std::clamp(novelty, 0.05, 1.0);
 }
 
 void PoseGraph::SubmapsFinished(const std::vector<int>& ids) {
@@ -66,10 +75,12 @@ bool PoseGraph::InReach(int node, int submap) const {
 
 void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int cap) {
   if (pairs.empty()) return;
+  // Expected searches: min(sampling_ratio, cap / |pairs|) · Σ novelty.
   double ratio = options_.sampling_ratio;
   if (cap > 0) ratio = std::min(ratio, cap / static_cast<double>(pairs.size()));
   for (const auto& [n, s] : pairs)
-    if (Sampled(ratio)) SearchLoop(n, s, options_.search, options_.min_score, true);
+    if (Sampled(ratio * nodes_[n].novelty))
+      SearchLoop(n, s, options_.search, options_.min_score, true);
 }
 
 std::optional<std::array<double, 9>> PoseGraph::LoopInformation(

@@ -32,6 +32,12 @@ struct PoseGraphOptions {
   // node, and the search, not the mapping, then took nine tenths of the run.
   int max_searches_per_node = 10;
   int max_searches_per_submap = 100;
+  // A node's share of those searches is its novelty: its motion since the previous node over
+  // novelty_distance (or its turn over novelty_angle), at most 1. A log recorded at 5 Hz has
+  // nodes 7 cm apart that see almost the same scan; searching each as fully as a node a metre on
+  // spent the run on repeated searches. 0 turns it off (every node counts fully).
+  double novelty_distance = 0.5;      // m
+  double novelty_angle = 0.35;        // rad (20°)
   RefineOptions refine{1, 1, 1, 30};  // sub-cell refinement of a loop-closure match
   int optimize_every = 30;            // nodes between optimisations
   // The dense pass at the end: once the graph is consistent, every node is matched against every
@@ -65,6 +71,7 @@ struct PoseGraphNode {
   core::Pose2 global;
   std::vector<core::Vec2> points;  // filtered echoes for loop closure, robot frame
   std::vector<int> submaps;        // submaps it was inserted into
+  double novelty = 1;              // in (0, 1]: see PoseGraphOptions::novelty_distance
 };
 
 struct Constraint {
@@ -137,8 +144,10 @@ class PoseGraph {
   bool Sampled(double ratio);
   // Not one of the node's own submaps, and within max_constraint_distance.
   bool InReach(int node, int submap) const;
-  // Searches `pairs` at sampling_ratio, or fewer so that about `cap` are searched.
+  // Searches `pairs` (node, submap) at sampling_ratio, or fewer so that about `cap` are searched,
+  // each pair further weighted by its node's novelty.
   void SearchSampled(const std::vector<std::pair<int, int>>& pairs, int cap);
+  double Novelty(const core::Pose2& local) const;
   std::vector<PoseEdge> Edges(int submap_count) const;
   void RemoveOutliers(const std::vector<core::Pose2>& poses, int submap_count);
 

@@ -12,12 +12,6 @@ uint16_t ProbabilityToValue(float p) {
   return static_cast<uint16_t>(std::lround(scaled) + 1);
 }
 
-float ValueToProbability(uint16_t value) {
-  if (value == kUnknownValue) return kMinProbability;
-  return kMinProbability +
-         (kMaxProbability - kMinProbability) * static_cast<float>(value - 1) / (kMaxValue - 1);
-}
-
 std::vector<uint16_t> ComputeUpdateTable(float odds) {
   std::vector<uint16_t> table(kMaxValue + 1);
   table[kUnknownValue] = ProbabilityToValue(ProbabilityFromOdds(odds)) | kUpdateMarker;
@@ -34,11 +28,6 @@ ProbabilityGrid::ProbabilityGrid(double resolution, core::Vec2 center, int initi
       width_(initial_cells),
       height_(initial_cells),
       cells_(static_cast<size_t>(initial_cells) * initial_cells, kUnknownValue) {}
-
-void ProbabilityGrid::CellOf(core::Vec2 p, int* i, int* j) const {
-  *i = static_cast<int>(std::floor((p.x - origin_.x) / resolution_));
-  *j = static_cast<int>(std::floor((p.y - origin_.y) / resolution_));
-}
 
 void ProbabilityGrid::GrowToInclude(core::Vec2 p) {
   int i, j;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -22,7 +23,12 @@ inline constexpr uint16_t kUpdateMarker = 1u << 15;
 
 uint16_t ProbabilityToValue(float p);
 // kMinProbability for an unknown cell: to a scan matcher unknown space is as bad as free space.
-float ValueToProbability(uint16_t value);
+// Inline: the scan matchers call it for every point of every candidate pose.
+inline float ValueToProbability(uint16_t value) {
+  if (value == kUnknownValue) return kMinProbability;
+  return kMinProbability +
+         (kMaxProbability - kMinProbability) * static_cast<float>(value - 1) / (kMaxValue - 1);
+}
 inline float Odds(float p) { return p / (1 - p); }
 inline float ProbabilityFromOdds(float odds) { return odds / (1 + odds); }
 
@@ -43,7 +49,10 @@ class ProbabilityGrid {
 
   bool InBounds(int i, int j) const { return i >= 0 && j >= 0 && i < width_ && j < height_; }
   // The cell holding p, possibly out of bounds.
-  void CellOf(core::Vec2 p, int* i, int* j) const;
+  void CellOf(core::Vec2 p, int* i, int* j) const {
+    *i = static_cast<int>(std::floor((p.x - origin_.x) / resolution_));
+    *j = static_cast<int>(std::floor((p.y - origin_.y) / resolution_));
+  }
   core::Vec2 CellCenter(int i, int j) const {
     return {origin_.x + (i + 0.5) * resolution_, origin_.y + (j + 0.5) * resolution_};
   }
