@@ -66,6 +66,10 @@ class ProbabilityGrid {
   }
   bool IsKnown(int i, int j) const { return value(i, j) != kUnknownValue; }
   float Probability(int i, int j) const { return ValueToProbability(value(i, j)); }
+  // The same for a cell known to be in bounds (the interpolation's inner loop).
+  float ProbabilityInBounds(int i, int j) const {
+    return ValueToProbability(static_cast<uint16_t>(cells_[Index(i, j)] & ~kUpdateMarker));
+  }
   void SetProbability(int i, int j, float p) { cells_[Index(i, j)] = ProbabilityToValue(p); }
 
   // Applies an update table to cell (i, j), which must be in bounds, unless the cell was already

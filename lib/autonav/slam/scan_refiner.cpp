@@ -58,9 +58,12 @@ float InterpolateProbability(const ProbabilityGrid& grid, core::Vec2 p, core::Ve
   const int i = static_cast<int>(std::floor(u)), j = static_cast<int>(std::floor(v));
   const auto tu = static_cast<float>(u - i), tv = static_cast<float>(v - j);
   float column[4], column_du[4];
+  const bool inside = grid.InBounds(i - 1, j - 1) && grid.InBounds(i + 2, j + 2);
   for (int b = 0; b < 4; ++b) {
     float row[4];
-    for (int a = 0; a < 4; ++a) row[a] = grid.Probability(i - 1 + a, j - 1 + b);
+    for (int a = 0; a < 4; ++a)
+      row[a] = inside ? grid.ProbabilityInBounds(i - 1 + a, j - 1 + b)
+                      : grid.Probability(i - 1 + a, j - 1 + b);
     column[b] = CubicInterpolate(row, tu, &column_du[b]);
   }
   float dv, unused;
