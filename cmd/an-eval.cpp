@@ -71,6 +71,9 @@ ExitCode Map(const autonav::app::Tool& tool, Flags& f) {
 ExitCode Scans(const autonav::app::Tool& tool, Flags& f) {
   if (f.scans.neighbours < 1) throw autonav::core::UsageError("--neighbours must be at least 1");
   if (!(f.scans.resolution > 0)) throw autonav::core::UsageError("--resolution must be positive");
+  if (f.scans.revisits < 0) throw autonav::core::UsageError("--revisits must be >= 0");
+  if (!(f.scans.revisit_radius > 0))
+    throw autonav::core::UsageError("--revisit-radius must be positive");
   if (!(f.scans.max_dt >= 0)) throw autonav::core::UsageError("--max-dt must be >= 0");
   io::ScanLog log = io::ReadScanLog(f.estimate);
   if (log.truncated_line > 0) {
@@ -79,8 +82,14 @@ ExitCode Scans(const autonav::app::Tool& tool, Flags& f) {
   }
   if (log.scans.empty())
     throw autonav::core::InputError(f.estimate, 0, "no laser scans in the log");
+  if (f.output == "-") throw autonav::core::UsageError("-o needs a file: stdout holds the summary");
   autonav::core::Trajectory trajectory = io::ReadTrajectoryFile(f.truth);
   eval::ScanConsistency c = eval::EvaluateScanConsistency(log.scans, trajectory, f.scans, f.truth);
+  if (!f.output.empty()) {
+    io::OutputFile out(f.output);
+    io::WriteTrajectory(out.stream(), c.corrected);
+    out.Commit();
+  }
   if (c.unmatched > 0) {
     tool.Warn(std::to_string(c.unmatched) + " of " + std::to_string(log.scans.size()) +
               " scans of " + f.estimate + " have no pose in " + f.truth + " within --max-dt");
@@ -133,6 +142,17 @@ int main(int argc, char** argv) {
   scans->add_option("trajectory", f.truth, "Trajectory CSV (t,x,y,theta) of the log's scans")
       ->required();
   scans->add_option("--neighbours", f.scans.neighbours, "Scans on each side that form the map")
+      ->capture_default_str();
+  scans->add_option("-o,--output", f.output,
+                    "Trajectory CSV of every evaluated scan at the pose its refinement asks for");
+  scans
+      ->add_option("--revisits", f.scans.revisits,
+                   "N > 0: refine against the other visits instead (scans more than N apart in "
+                   "log order within --revisit-radius)")
+      ->capture_default_str();
+  scans
+      ->add_option("--revisit-radius", f.scans.revisit_radius,
+                   "Revisits: farthest pose of another visit's scan, m")
       ->capture_default_str();
   scans->add_option("--resolution", f.scans.resolution, "Cell size of the neighbours' map, m")
       ->capture_default_str();
