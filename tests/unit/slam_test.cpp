@@ -53,6 +53,24 @@ TEST(ProbabilityGrid, HitAndMissMultiplyTheOdds) {
   EXPECT_NEAR(grid.Probability(hi, hj), kMaxProbability, 1e-4);
 }
 
+TEST(ProbabilityGrid, AMissMarginKeepsTheCellsJustShortOfAnEchoUntouched) {
+  ProbabilityGrid grid(0.1, {0, 0}, 16);
+  RangeInserter inserter(0.6, 0.4, 0.12);
+  // A beam from (0.05, 0.05) to (0.75, 0.05): misses stop at 0.63, in the cell before the echo's.
+  RangeData data{{0.05, 0.05}, {{0.75, 0.05}}, {}};
+  inserter.Insert(data, &grid);
+  int oi, oj, hi, hj;
+  grid.CellOf({0.05, 0.05}, &oi, &oj);
+  grid.CellOf({0.75, 0.05}, &hi, &hj);
+  for (int i = oi; i < hi - 1; ++i) EXPECT_NEAR(grid.Probability(i, oj), 0.4, 1e-4) << i;
+  EXPECT_FALSE(grid.IsKnown(hi - 1, hj));  // within the margin: no miss
+  EXPECT_NEAR(grid.Probability(hi, hj), 0.6, 1e-4);
+  // A beam shorter than the margin clears nothing.
+  ProbabilityGrid short_grid(0.1, {0, 0}, 16);
+  inserter.Insert({{0.05, 0.05}, {{0.14, 0.05}}, {}}, &short_grid);
+  EXPECT_FALSE(short_grid.IsKnown(oi, oj));
+}
+
 TEST(ProbabilityGrid, ACellChangesOncePerScan) {
   ProbabilityGrid grid(0.1, {0, 0}, 8);
   RangeInserter inserter(0.6, 0.4);

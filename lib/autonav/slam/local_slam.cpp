@@ -12,7 +12,7 @@ using core::SecondsSince;
 
 LocalSlam::LocalSlam(const LocalSlamOptions& options)
     : options_(options),
-      inserter_(options.hit_probability, options.miss_probability),
+      inserter_(options.hit_probability, options.miss_probability, options.miss_margin),
       submaps_(options.scans_per_submap, options.resolution, inserter_) {}
 
 core::Pose2 LocalSlam::Match(const core::Pose2& prediction, const core::Pose2& motion,

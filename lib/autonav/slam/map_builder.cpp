@@ -10,7 +10,7 @@ namespace autonav::slam {
 ProbabilityGrid BuildProbabilityGrid(const std::vector<RangeData>& scans,
                                      const std::vector<core::Pose2>& poses,
                                      const MapOptions& options) {
-  RangeInserter inserter(options.hit_probability, options.miss_probability);
+  RangeInserter inserter(options.hit_probability, options.miss_probability, options.miss_margin);
   core::Vec2 center = poses.empty() ? core::Vec2{} : poses.front().position();
   ProbabilityGrid grid(options.resolution, center);
   for (size_t k = 0; k < scans.size() && k < poses.size(); ++k)

@@ -23,6 +23,7 @@ struct MapOptions {
   double occupied_ratio = 0.25;
   double hit_probability = 0.7;
   double miss_probability = 0.4;
+  double miss_margin = 0;  // m: RangeInserter's; for the probability grid only
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;
   int margin_cells = 2;  // unknown border kept around the observed area

@@ -14,6 +14,7 @@ void RefineAgainstMap(const std::vector<RangeData>& scans, const std::vector<cor
   map.resolution = options.resolution;
   map.hit_probability = options.hit_probability;
   map.miss_probability = options.miss_probability;
+  map.miss_margin = options.miss_margin;
   for (int round = 0; round < options.rounds; ++round) {
     ProbabilityGrid grid = BuildProbabilityGrid(scans, *poses, map);
     // Variable 0 is the fixed map frame; node k is variable k + 1.

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/slam/range_inserter.h"
 
+#include <cmath>
+
 namespace autonav::slam {
 
-RangeInserter::RangeInserter(double hit_probability, double miss_probability)
+RangeInserter::RangeInserter(double hit_probability, double miss_probability, double miss_margin)
     : hit_probability_(hit_probability),
       miss_probability_(miss_probability),
+      miss_margin_(miss_margin),
       hit_table_(ComputeUpdateTable(Odds(static_cast<float>(hit_probability)))),
       miss_table_(ComputeUpdateTable(Odds(static_cast<float>(miss_probability)))) {}
 
@@ -21,7 +24,16 @@ void RangeInserter::Insert(const RangeData& data, ProbabilityGrid* grid) const {
   auto miss = [&](int i, int j) {
     if (grid->InBounds(i, j)) grid->ApplyTable(i, j, miss_table_);
   };
-  for (const core::Vec2& p : data.returns) TraceCells(*grid, data.origin, p, miss);
+  for (const core::Vec2& p : data.returns) {
+    const double dx = p.x - data.origin.x, dy = p.y - data.origin.y;
+    const double length = std::hypot(dx, dy);
+    if (miss_margin_ <= 0 || length <= 0) {
+      TraceCells(*grid, data.origin, p, miss);
+    } else if (length > miss_margin_) {
+      const double f = (length - miss_margin_) / length;
+      TraceCells(*grid, data.origin, {data.origin.x + f * dx, data.origin.y + f * dy}, miss);
+    }
+  }
   for (const core::Vec2& p : data.misses) {
     TraceCells(*grid, data.origin, p, miss);
     int i, j;

@@ -11,9 +11,16 @@ namespace autonav::slam {
 // Inserts scans into a probability grid with the inverse sensor model of Cartographer: the cell of
 // each echo has its odds multiplied by hit/(1-hit); every other cell a beam crosses (up to its
 // echo, or along a miss) by miss/(1-miss). Each cell changes at most once per scan, hits first.
+//
+// `miss_margin` (m) stops the misses of a beam with an echo that far short of it. A wall crosses
+// the cells it lies in at random; a beam from elsewhere that passes through such a cell just in
+// front of the wall marks it free, so that only cells lying mostly behind the surface stay
+// occupied and the grid's walls sit a fraction of a cell behind the surface. A scan matched
+// against such a grid is pulled towards what it sees (exact simulated scans at their true poses
+// asked for 1.1 cm forward against other visits' maps), and loop closures shrank maps by 0.5%.
 class RangeInserter {
  public:
-  RangeInserter(double hit_probability, double miss_probability);
+  RangeInserter(double hit_probability, double miss_probability, double miss_margin = 0);
 
   // `data` must be in the grid's frame. The grid grows to hold it.
   void Insert(const RangeData& data, ProbabilityGrid* grid) const;
@@ -24,6 +31,7 @@ class RangeInserter {
  private:
   double hit_probability_;
   double miss_probability_;
+  double miss_margin_;
   std::vector<uint16_t> hit_table_;
   std::vector<uint16_t> miss_table_;
 };
