@@ -73,6 +73,7 @@ OptimizerReport OptimizePoseGraph(std::vector<core::Pose2>* poses,
   if (edges.empty() || n < 2) return report;
   double lambda = 1e-4;
   std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   for (int it = 0; it < options.max_iterations; ++it) {
     report.iterations = it + 1;
     triplets.clear();
@@ -103,7 +104,9 @@ OptimizerReport OptimizePoseGraph(std::vector<core::Pose2>* poses,
     Eigen::SparseMatrix<double> h(3 * n, 3 * n);
     h.setFromTriplets(triplets.begin(), triplets.end());
     for (int d = 0; d < 3 * n; ++d) h.coeffRef(d, d) += lambda * (h.coeff(d, d) + 1e-9);
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(h);
+    // The sparsity pattern is the same every iteration: order it (AMD) once.
+    if (it == 0) solver.analyzePattern(h);
+    solver.factorize(h);
     if (solver.info() != Eigen::Success) break;
     Eigen::VectorXd step = solver.solve(-g);
     std::vector<core::Pose2> candidate = *poses;
