@@ -29,7 +29,7 @@ struct LocalSlamOptions {
   int scans_per_submap = 15;
   double hit_probability = 0.75;
   double miss_probability = 0.4;
-  double miss_margin = 0.05;  // m: see RangeInserter
+  double miss_margin = 0;  // m: see RangeInserter (off: no net gain measured)
   CorrelativeOptions correlative;
   // The search window grows with the odometry motion since the last scan (long gaps, fast turns).
   double window_growth_linear = 0.2;   // metres of window per metre moved

@@ -20,7 +20,7 @@ struct MapRefinementOptions {
   double resolution = 0.05;
   double hit_probability = 0.75;
   double miss_probability = 0.4;
-  double miss_margin = 0.05;  // m: see RangeInserter
+  double miss_margin = 0;  // m: see RangeInserter (off: no net gain measured)
   RefineOptions refine{1, 1, 1, 30};
   double prior_sigma_translation = 0.03, prior_sigma_rotation = 0.01;
   double motion_sigma_translation = 0.02, motion_sigma_rotation = 0.01;

@@ -15,9 +15,10 @@ namespace autonav::slam {
 // `miss_margin` (m) stops the misses of a beam with an echo that far short of it. A wall crosses
 // the cells it lies in at random; a beam from elsewhere that passes through such a cell just in
 // front of the wall marks it free, so that only cells lying mostly behind the surface stay
-// occupied and the grid's walls sit a fraction of a cell behind the surface. A scan matched
-// against such a grid is pulled towards what it sees (exact simulated scans at their true poses
-// asked for 1.1 cm forward against other visits' maps), and loop closures shrank maps by 0.5%.
+// occupied. Measured (2026-12-17): 0.05 m cut the forward pull of exact simulated scans against
+// other visits' maps from 1.1 to 0.66 cm, but on ACES it made SLAM's path shorter than the
+// reference's by 0.52% instead of 0.33%, and the ATE over four ACES and two Intel odometry seeds
+// did not improve on average; so an-slam leaves it at 0 (off).
 class RangeInserter {
  public:
   RangeInserter(double hit_probability, double miss_probability, double miss_margin = 0);

@@ -1,7 +1,7 @@
 image: map.pgm
 mode: trinary
 resolution: 0.1
-origin: [-8.590429892, -4.293909514, 0]
+origin: [-8.497094521, -4.298138555, 0]
 negate: 0
 occupied_thresh: 0.65
 free_thresh: 0.196
