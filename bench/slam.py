@@ -5,7 +5,11 @@ closures, CPU time and peak memory on every noisy Radish log of ../shared/data/c
 NAME-noisy-*.clf.gz beside its NAME-truth.csv), the raw odometry's accuracy for comparison, and
 the map of a simulated exploration of maps/environment-1.yaml against the true world.
 
-usage: bench/slam.py [OUT_DIR] [--data DIR] [--reps 3] [--sim-seeds 3]
+usage: bench/slam.py [OUT_DIR] [--data DIR] [--reps 3] [--sim-seeds 3] [--corrupt-seeds 3]
+
+Beyond the shipped noisy logs, each NAME-corrected log is given fresh odometry noise with
+`an-sim corrupt` (seeds 2..N, the noise model of the shipped ones) and mapped once: accuracy on
+data the defaults were not chosen on.
 The binaries (an-slam, an-eval, an-render, an-sim) come from PATH. Wall times are medians over
 --reps runs; times are CPU seconds, user + system (SLAM is deterministic, so the other figures are the same every run).
 """
@@ -75,18 +79,34 @@ def bench_log(log, truth, out, reps):
             "ref_scans": ref_scans, "slam_scans": slam_scans}
 
 
-def bench_sim(out, seed):
+def bench_corrupt(corrected, out, seed):
+    """an-slam on a corrected Radish log given new noisy odometry (an-sim corrupt, seed)."""
+    name = os.path.basename(corrected).split("-corrected")[0] + f"-corrupt-s{seed}"
+    log, truth = os.path.join(out, name + ".clf"), os.path.join(out, name + "-truth.csv")
+    run(["an-sim", "corrupt", corrected, "-o", log, "--truth", truth, "--seed", str(seed),
+         "--odom-origin", "zero", "-q"])
+    yaml, traj = os.path.join(out, name + ".yaml"), os.path.join(out, name + ".csv")
+    cpu, mem = timed(["an-slam", log, "-o", yaml, "--trajectory", traj, "-q"])
+    ev = summary(run(["an-eval", "traj", traj, truth]).stdout)
+    return {"log": name, "cpu": cpu, "mem": mem, "slam": ev}
+
+
+def bench_sim(out, seed, reps):
     world = os.path.join(root, "maps", "environment-1.yaml")
     log, truth = (os.path.join(out, f"sim-{seed}{ext}") for ext in (".clf", "-truth.csv"))
     run(["an-sim", "explore", world, "--start", "1,1,0", "-o", log, "--truth", truth,
          "--seed", str(seed), "-q"])
     yaml, traj = os.path.join(out, f"sim-{seed}.yaml"), os.path.join(out, f"sim-{seed}.csv")
-    wall, mem = timed(["an-slam", log, "-o", yaml, "--trajectory", traj, "-q"])
+    runs = [timed(["an-slam", log, "-o", yaml, "--trajectory", traj, "-q"]) for _ in range(reps)]
+    wall, mem = statistics.median(c for c, _ in runs), max(m for _, m in runs)
+    with open(truth) as f:
+        times = [float(line.split(",")[0]) for line in f.readlines()[1:]]
     ev = summary(run(["an-eval", "traj", traj, truth]).stdout)
     mp = summary(run(["an-eval", "map", yaml, world, "--align", traj, truth]).stdout)
     if seed == 1:
         run(["an-render", yaml, "--trajectory", traj, "-o", os.path.join(out, "sim-1.png"), "-q"])
-    return {"seed": seed, "wall": wall, "mem": mem, "slam": ev, "map": mp}
+    return {"seed": seed, "wall": wall, "mem": mem, "slam": ev, "map": mp,
+            "duration": times[-1] - times[0]}
 
 
 def main():
@@ -95,6 +115,7 @@ def main():
     ap.add_argument("--data", default=os.path.join(root, "..", "shared", "data", "carmen"))
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--sim-seeds", type=int, default=3)
+    ap.add_argument("--corrupt-seeds", type=int, default=3)
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     logs = []
@@ -102,7 +123,10 @@ def main():
         truth = os.path.join(a.data, os.path.basename(log).split("-noisy-")[0] + "-truth.csv")
         if os.path.exists(truth):
             logs.append(bench_log(log, truth, a.out, a.reps))
-    sims = [bench_sim(a.out, s) for s in range(1, a.sim_seeds + 1)]
+    corrupt = [bench_corrupt(c, a.out, s)
+               for c in sorted(glob.glob(os.path.join(a.data, "*-corrected.log*")))
+               for s in range(2, a.corrupt_seeds + 1)]
+    sims = [bench_sim(a.out, s, a.reps) for s in range(1, a.sim_seeds + 1)]
     md = ["| log | scans | ATE RMSE (m) | ATE max (m) | RPE median / RMSE (m) | odometry ATE RMSE (m) "
           "| odometry RPE median (m) | loop closures accepted / rejected / removed | CPU (s) "
           "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 12]
@@ -126,17 +150,26 @@ def main():
                   f"{float(ref['pair_median']):.4f} | {float(est['pose_median']):.4f} / "
                   f"{float(est['pair_median']):.4f} | "
                   f"{float(r['slam']['rpe_trans_median']):.4f} |")
+    md += ["", "The corrected logs with fresh noisy odometry (`an-sim corrupt LOG --seed S "
+           "--odom-origin zero`, the shipped logs' noise model; one run each):", "",
+           "| log | ATE RMSE (m) | ATE max (m) | RPE median (m) | CPU (s) | peak memory (MiB) |",
+           "|" + " --- |" * 6]
+    for r in corrupt:
+        s = r["slam"]
+        md.append(f"| {r['log']} | {float(s['ate_rmse']):.4f} | {float(s['ate_max']):.4f} | "
+                  f"{float(s['rpe_trans_median']):.4f} | {r['cpu']:.1f} | {r['mem']:.0f} |")
     md += ["", "Simulated exploration of environment-1 (an-sim explore, 5 Hz, 181 beams, 8 m):", "",
            "| seed | ATE RMSE (m) | RPE median (m) | map precision | recall | F1 (1 cell) | CPU (s) "
-           "| peak memory (MiB) |", "|" + " --- |" * 8]
+           "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 10]
     for r in sims:
         s, m = r["slam"], r["map"]
         md.append(f"| {r['seed']} | {float(s['ate_rmse']):.4f} | {float(s['rpe_trans_median']):.4f}"
                   f" | {float(m['precision']):.3f} | {float(m['recall']):.3f} | "
-                  f"{float(m['f1']):.3f} | {r['wall']:.1f} | {r['mem']:.0f} |")
+                  f"{float(m['f1']):.3f} | {r['wall']:.1f} | {r['duration']:.0f} | "
+                  f"{r['duration'] / r['wall']:.1f} | {r['mem']:.0f} |")
     md += ["", "Commands: " + "; ".join(f"`{r['cmd']}`" for r in logs)]
     open(os.path.join(a.out, "slam.md"), "w").write("\n".join(md) + "\n")
-    json.dump({"logs": logs, "sim": sims}, open(os.path.join(a.out, "slam.json"), "w"), indent=1)
+    json.dump({"logs": logs, "corrupt": corrupt, "sim": sims}, open(os.path.join(a.out, "slam.json"), "w"), indent=1)
     print("\n".join(md))
 
 

@@ -337,7 +337,9 @@ TEST(PoseGraphOptimizer, HuberExposesAFalseLoopClosure) {
 TEST(PoseGraph, ANodeCountsTowardsLoopSearchesByItsNovelty) {
   RangeInserter inserter(0.55, 0.49);
   ActiveSubmaps submaps(10, 0.05, inserter);
-  PoseGraphOptions options;  // novelty 0.5 m, 0.35 rad
+  PoseGraphOptions options;
+  options.novelty_distance = 0.5;
+  options.novelty_angle = 0.35;
   PoseGraph graph(options, submaps);
   graph.AddNode(0, {0, 0, 0}, {}, {});
   graph.AddNode(1, {0.05, 0, 0}, {}, {});      // 5 cm on: a tenth of a fresh view
