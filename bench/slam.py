@@ -3,7 +3,8 @@
 """an-slam's figures (the closing note of the SLAM issue, bench/results/slam.md): accuracy, loop
 closures, CPU time and peak memory on every noisy Radish log of ../shared/data/carmen (each
 NAME-noisy-*.clf.gz beside its NAME-truth.csv), the raw odometry's accuracy for comparison, and
-the map of a simulated exploration of maps/environment-1.yaml against the true world.
+the maps of simulated explorations of maps/environment-1.yaml and environment-2.yaml against the
+true worlds.
 
 usage: bench/slam.py [OUT_DIR] [--data DIR] [--reps 3] [--sim-seeds 3] [--corrupt-seeds 3]
 
@@ -91,12 +92,16 @@ def bench_corrupt(corrected, out, seed):
     return {"log": name, "cpu": cpu, "mem": mem, "slam": ev}
 
 
-def bench_sim(out, seed, reps):
-    world = os.path.join(root, "maps", "environment-1.yaml")
-    log, truth = (os.path.join(out, f"sim-{seed}{ext}") for ext in (".clf", "-truth.csv"))
-    run(["an-sim", "explore", world, "--start", "1,1,0", "-o", log, "--truth", truth,
+# The simulated worlds: name, start pose, file prefix (environment-1 keeps the old names).
+SIM_WORLDS = [("environment-1", "1,1,0", "sim-"), ("environment-2", "2,10,0", "sim-env2-")]
+
+
+def bench_sim(out, world_name, start, prefix, seed, reps):
+    world = os.path.join(root, "maps", world_name + ".yaml")
+    stem = os.path.join(out, f"{prefix}{seed}")
+    log, truth, yaml, traj = (stem + ext for ext in (".clf", "-truth.csv", ".yaml", ".csv"))
+    run(["an-sim", "explore", world, "--start", start, "-o", log, "--truth", truth,
          "--seed", str(seed), "-q"])
-    yaml, traj = os.path.join(out, f"sim-{seed}.yaml"), os.path.join(out, f"sim-{seed}.csv")
     runs = [timed(["an-slam", log, "-o", yaml, "--trajectory", traj, "-q"]) for _ in range(reps)]
     wall, mem = statistics.median(c for c, _ in runs), max(m for _, m in runs)
     with open(truth) as f:
@@ -104,8 +109,8 @@ def bench_sim(out, seed, reps):
     ev = summary(run(["an-eval", "traj", traj, truth]).stdout)
     mp = summary(run(["an-eval", "map", yaml, world, "--align", traj, truth]).stdout)
     if seed == 1:
-        run(["an-render", yaml, "--trajectory", traj, "-o", os.path.join(out, "sim-1.png"), "-q"])
-    return {"seed": seed, "wall": wall, "mem": mem, "slam": ev, "map": mp,
+        run(["an-render", yaml, "--trajectory", traj, "-o", stem + ".png", "-q"])
+    return {"world": world_name, "seed": seed, "wall": wall, "mem": mem, "slam": ev, "map": mp,
             "duration": times[-1] - times[0]}
 
 
@@ -126,7 +131,8 @@ def main():
     corrupt = [bench_corrupt(c, a.out, s)
                for c in sorted(glob.glob(os.path.join(a.data, "*-corrected.log*")))
                for s in range(2, a.corrupt_seeds + 1)]
-    sims = [bench_sim(a.out, s, a.reps) for s in range(1, a.sim_seeds + 1)]
+    sims = [bench_sim(a.out, w, start, prefix, s, a.reps) for w, start, prefix in SIM_WORLDS
+            for s in range(1, a.sim_seeds + 1)]
     md = ["| log | scans | ATE RMSE (m) | ATE max (m) | RPE median / RMSE (m) | odometry ATE RMSE (m) "
           "| odometry RPE median (m) | loop closures accepted / rejected / removed | CPU (s) "
           "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 12]
@@ -158,12 +164,13 @@ def main():
         s = r["slam"]
         md.append(f"| {r['log']} | {float(s['ate_rmse']):.4f} | {float(s['ate_max']):.4f} | "
                   f"{float(s['rpe_trans_median']):.4f} | {r['cpu']:.1f} | {r['mem']:.0f} |")
-    md += ["", "Simulated exploration of environment-1 (an-sim explore, 5 Hz, 181 beams, 8 m):", "",
-           "| seed | ATE RMSE (m) | RPE median (m) | map precision | recall | F1 (1 cell) | CPU (s) "
-           "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 10]
+    md += ["", "Simulated explorations (an-sim explore, 5 Hz, 181 beams, 8 m; environment-1 from "
+           "1,1,0, environment-2 from 2,10,0):", "",
+           "| world | seed | ATE RMSE (m) | RPE median (m) | map precision | recall | F1 (1 cell) | CPU (s) "
+           "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 11]
     for r in sims:
         s, m = r["slam"], r["map"]
-        md.append(f"| {r['seed']} | {float(s['ate_rmse']):.4f} | {float(s['rpe_trans_median']):.4f}"
+        md.append(f"| {r['world']} | {r['seed']} | {float(s['ate_rmse']):.4f} | {float(s['rpe_trans_median']):.4f}"
                   f" | {float(m['precision']):.3f} | {float(m['recall']):.3f} | "
                   f"{float(m['f1']):.3f} | {r['wall']:.1f} | {r['duration']:.0f} | "
                   f"{r['duration'] / r['wall']:.1f} | {r['mem']:.0f} |")
