@@ -16,25 +16,19 @@ namespace autonav::slam {
 // base grid over the 2^depth × 2^depth cells [i, i + w) × [j, j + w), so a candidate's score here
 // bounds the score of every finer candidate it stands for. Values are probabilities in 0..255.
 // Only the box of known cells is stored, padded by `pad` ≥ w − 1 cells below and left: a grown
-// submap is mostly empty capacity. Every level of a stack has the same padding, so one linear
-// offset per scan point (Offset) addresses the same base cell on all of them.
+// submap is mostly empty capacity. Every level of a stack has the same padding and size, so a
+// scan point's stored column and row (and so its index into data()) are the same on all of them.
 class PrecomputationGrid {
  public:
   PrecomputationGrid(const ProbabilityGrid& grid, int depth, int pad);
 
   int width() const { return width_; }  // of the known area plus the padding
   int height() const { return height_; }
-  // Where base-grid cell (i, j) is stored: column, row, and index into data() (any of them may
-  // be outside the stored box, which holds zeros).
+  // Where base-grid cell (i, j) is stored: its index into data() is Row(j) · width() + Column(i)
+  // when both lie inside the stored box (outside it, every value is 0).
   int Column(int i) const { return i + pad_ - i0_; }
   int Row(int j) const { return j + pad_ - j0_; }
   const uint8_t* data() const { return cells_.data(); }
-  // The value at base-grid cell (i, j); 0 outside.
-  uint8_t at(int i, int j) const {
-    i = Column(i), j = Row(j);
-    if (i < 0 || j < 0 || i >= width_ || j >= height_) return 0;
-    return cells_[static_cast<size_t>(j) * width_ + i];
-  }
 
  private:
   int pad_;
