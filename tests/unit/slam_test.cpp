@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -357,6 +358,42 @@ TEST(PoseGraph, ANodeCountsTowardsLoopSearchesByItsNovelty) {
   off.AddNode(0, {0, 0, 0}, {}, {});
   off.AddNode(1, {0.05, 0, 0}, {}, {});
   EXPECT_DOUBLE_EQ(off.nodes()[1].novelty, 1);
+}
+
+TEST(PoseGraph, GatesALoopClosureThatAsksForMoreCorrectionThanDriftAlongTheGraph) {
+  RangeInserter inserter(0.55, 0.49);
+  ActiveSubmaps submaps(2, 0.05, inserter);  // a submap every 2 nodes, each finished at 4
+  PoseGraphOptions options;
+  options.drift_translation = 0.3;
+  options.drift_per_metre = 0.05;
+  PoseGraph graph(options, submaps);
+  // 40 nodes 1 m apart along x, with no echoes (nothing to match).
+  for (int k = 0; k < 40; ++k) {
+    const Pose2 pose{static_cast<double>(k), 0, 0};
+    graph.AddNode(k, pose, {}, submaps.Insert({pose.position(), {}, {}}));
+    graph.SubmapsFinished(submaps.just_finished());
+  }
+  const int last = 39;
+  // Submap 0 holds nodes 0..3: it sits 1.5 m along the trajectory, 37.5 m from the last node.
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_NEAR(graph.GraphDistance(last, 0, inf), 37.5, 1e-9);
+  EXPECT_EQ(graph.GraphDistance(last, 0, 10), inf);  // farther than the bound
+  const Pose2 here = graph.nodes()[last].global;
+  // 1 m of correction needs (1 - 0.3) / 0.05 = 14 m of graph: there are 37.5. 2.5 m needs 44.
+  EXPECT_TRUE(graph.WithinDrift(last, 0, core::Compose(here, {1, 0, 0})));
+  EXPECT_FALSE(graph.WithinDrift(last, 0, core::Compose(here, {0, 2.5, 0})));
+  EXPECT_TRUE(graph.WithinDrift(last, 0, core::Compose(here, {0.2, 0, 0.05})));
+  // A verified loop closure from the last node to submap 0 ties them, once it is optimised.
+  graph.AddConstraint({Constraint::Kind::kLoop, 0, last,
+                       core::Between(submaps.all()[0]->local_pose, here), 0.9, false, true,
+                       std::nullopt});
+  EXPECT_NEAR(graph.GraphDistance(last, 0, inf), 37.5, 1e-9);
+  graph.Optimize(10, false);
+  EXPECT_NEAR(graph.GraphDistance(last, 0, inf), 0, 1e-9);
+  EXPECT_NEAR(graph.GraphDistance(last - 5, 0, inf), 5, 1e-9);
+  // Now the same 1 m is more than drift can explain.
+  EXPECT_FALSE(graph.WithinDrift(last, 0, core::Compose(here, {1, 0, 0})));
+  EXPECT_TRUE(graph.WithinDrift(last, 0, core::Compose(here, {0.25, 0, 0})));
 }
 
 TEST(Slam, AnInjectedFalseLoopClosureIsRemovedAndTheMapKept) {

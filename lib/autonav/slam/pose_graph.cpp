@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <queue>
 #include <set>
 #include <utility>
 
@@ -29,12 +30,14 @@ bool PoseGraph::Sampled(double ratio) {
 void PoseGraph::AddNode(double t, const core::Pose2& local, std::vector<core::Vec2> points,
                         const std::vector<int>& submaps) {
   const int id = static_cast<int>(nodes_.size());
+  travel_.push_back(nodes_.empty() ? 0.0
+                                   : travel_.back() + std::hypot(local.x - nodes_.back().local.x,
+                                                                 local.y - nodes_.back().local.y));
   nodes_.push_back({t, local, LocalToGlobal(local), std::move(points), submaps, Novelty(local)});
   for (int s : submaps) {
     if (!submap_global_.count(s)) submap_global_[s] = LocalToGlobal(submaps_.all()[s]->local_pose);
-    constraints_.push_back({Constraint::Kind::kIntra, s, id,
-                            core::Between(submaps_.all()[s]->local_pose, local), 1, false, true,
-                            std::nullopt});
+    Push({Constraint::Kind::kIntra, s, id, core::Between(submaps_.all()[s]->local_pose, local), 1,
+          false, true, std::nullopt});
   }
   std::vector<std::pair<int, int>> pairs;
   for (const auto& [s, stack] : stacks_)
@@ -42,6 +45,84 @@ void PoseGraph::AddNode(double t, const core::Pose2& local, std::vector<core::Ve
   SearchSampled(pairs, options_.max_searches_per_node);
   if (++nodes_since_optimization_ >= options_.optimize_every)
     Optimize(options_.optimizer.max_iterations, false);
+}
+
+void PoseGraph::AddConstraint(const Constraint& constraint) { Push(constraint); }
+
+void PoseGraph::Push(const Constraint& c) {
+  const int index = static_cast<int>(constraints_.size());
+  constraints_.push_back(c);
+  if (static_cast<int>(constraints_by_node_.size()) <= c.node)
+    constraints_by_node_.resize(c.node + 1);
+  if (static_cast<int>(constraints_by_submap_.size()) <= c.submap)
+    constraints_by_submap_.resize(c.submap + 1);
+  constraints_by_node_[c.node].push_back(index);
+  constraints_by_submap_[c.submap].push_back(index);
+  if (c.kind == Constraint::Kind::kIntra) {
+    if (static_cast<int>(submap_span_.size()) <= c.submap)
+      submap_span_.resize(c.submap + 1, {std::numeric_limits<int>::max(), -1});
+    auto& [first, last] = submap_span_[c.submap];
+    first = std::min(first, c.node);
+    last = std::max(last, c.node);
+  }
+}
+
+bool PoseGraph::Tied(int index) const {
+  const Constraint& c = constraints_[index];
+  if (c.kind == Constraint::Kind::kIntra) return true;
+  return index < static_cast<int>(optimized_.size()) && optimized_[index] && !c.removed;
+}
+
+double PoseGraph::GraphDistance(int node, int submap, double bound) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  const int n_count = static_cast<int>(nodes_.size());
+  // Vertices: nodes 0..N-1, then submaps.
+  std::vector<double> dist(n_count + constraints_by_submap_.size(), inf);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  dist[node] = 0;
+  queue.push({0, node});
+  const int target = n_count + submap;
+  auto relax = [&](int v, double d) {
+    if (d < dist[v] && d <= bound) {
+      dist[v] = d;
+      queue.push({d, v});
+    }
+  };
+  // A submap sits, along the trajectory, at the middle of its nodes: reaching it from one of them
+  // costs their distance along the trajectory, so two overlapping submaps are no shortcut.
+  auto centre = [&](int s) {
+    const auto [first, last] = submap_span_[s];
+    return last < 0 ? 0.0 : 0.5 * (travel_[first] + travel_[last]);
+  };
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > dist[v]) continue;
+    if (v == target) return d;
+    if (v < n_count) {
+      if (v > 0) relax(v - 1, d + travel_[v] - travel_[v - 1]);
+      if (v + 1 < n_count) relax(v + 1, d + travel_[v + 1] - travel_[v]);
+      if (v >= static_cast<int>(constraints_by_node_.size())) continue;
+      for (int i : constraints_by_node_[v]) {
+        const Constraint& c = constraints_[i];
+        if (!Tied(i)) continue;
+        const double cost =
+            c.kind == Constraint::Kind::kIntra ? std::abs(travel_[v] - centre(c.submap)) : 0.0;
+        relax(n_count + c.submap, d + cost);
+      }
+    } else {
+      const double mid = centre(v - n_count);
+      for (int i : constraints_by_submap_[v - n_count]) {
+        const Constraint& c = constraints_[i];
+        if (!Tied(i)) continue;
+        const double cost =
+            c.kind == Constraint::Kind::kIntra ? std::abs(travel_[c.node] - mid) : 0.0;
+        relax(c.node, d + cost);
+      }
+    }
+  }
+  return inf;
 }
 
 double PoseGraph::Novelty(const core::Pose2& local) const {
@@ -130,10 +211,15 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
       MatchBranchAndBound(s.grid, *stacks_.at(submap), n.points, initial, min_score, window);
   if (match) {
     Refinement fine = RefineScanPose(s.grid, n.points, match->pose, match->pose, options_.refine);
+    if (!WithinDrift(node, submap,
+                     core::Compose(s_global, core::Between(s.local_pose, fine.pose)))) {
+      ++counts_.gated;
+      counts_.search_seconds += SecondsSince(start);
+      return;
+    }
     const bool verified = !needs_verification || options_.verify_window <= 0;
-    constraints_.push_back({Constraint::Kind::kLoop, submap, node,
-                            core::Between(s.local_pose, fine.pose), match->score, false, verified,
-                            LoopInformation(fine.match_hessian, s.local_pose.theta)});
+    Push({Constraint::Kind::kLoop, submap, node, core::Between(s.local_pose, fine.pose),
+          match->score, false, verified, LoopInformation(fine.match_hessian, s.local_pose.theta)});
     ++counts_.accepted;
     loops_by_submap_[submap].push_back(static_cast<int>(constraints_.size()) - 1);
     if (verified)
@@ -144,6 +230,18 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
     ++counts_.rejected;
   }
   counts_.search_seconds += SecondsSince(start);
+}
+
+bool PoseGraph::WithinDrift(int node, int submap, const core::Pose2& implied) const {
+  const PoseGraphOptions& o = options_;
+  if (o.drift_per_metre <= 0) return true;
+  const core::Pose2 d = core::Between(nodes_[node].global, implied);
+  const double shift = std::hypot(d.x, d.y), turn = std::abs(d.theta);
+  if (shift <= o.drift_translation && turn <= o.drift_rotation) return true;
+  // The way through the graph must be long enough to have drifted that far.
+  const double needed = std::max((shift - o.drift_translation) / o.drift_per_metre,
+                                 (turn - o.drift_rotation) / o.drift_rotation_per_metre);
+  return GraphDistance(node, submap, needed) >= needed;
 }
 
 void PoseGraph::Verify(int index) {
@@ -258,6 +356,9 @@ void PoseGraph::Optimize(int max_iterations, bool remove_outliers) {
   const long long before = counts_.removed;
   if (remove_outliers) RemoveOutliers(poses, submap_count);
   if (counts_.removed != before) OptimizePoseGraph(&poses, Edges(submap_count), submap_count, opt);
+  optimized_.resize(constraints_.size());
+  for (size_t i = 0; i < constraints_.size(); ++i)
+    optimized_[i] = constraints_[i].verified && !constraints_[i].removed;
   for (int s = 0; s < submap_count; ++s) submap_global_[s] = poses[s];
   for (size_t n = 0; n < nodes_.size(); ++n) nodes_[n].global = poses[submap_count + n];
   // Later nodes and submaps follow the newest node's correction.

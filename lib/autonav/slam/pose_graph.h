@@ -66,6 +66,15 @@ struct PoseGraphOptions {
   int anisotropic_loops = 1;  // 0: fixed sigmas
   double loop_max_sigma = 2;  // m
   double verify_translation = 0.1, verify_translation_per_metre = 0.05;
+  // A loop closure must not ask the current estimate to move more than the drift that can have
+  // built up since the node and the submap were last tied together: drift_translation plus
+  // drift_per_metre of the shortest way between them through the graph (along the trajectory,
+  // or across verified loop closures), and likewise for the heading. Aliasing worlds (a row of
+  // identical rooms, a corridor with doors at a fixed pitch) give matches that score as well as
+  // true ones, agree with their neighbours, and lie metres off a graph that is only centimetres
+  // wrong. 0 turns it off.
+  double drift_translation = 0.3, drift_per_metre = 0.05;        // m, m/m
+  double drift_rotation = 0.1, drift_rotation_per_metre = 0.01;  // rad, rad/m
   double verify_rotation = 0.05;
 };
 
@@ -98,6 +107,7 @@ struct PoseGraphCounts {
   long long dense_accepted = 0;  // of `accepted`, found by the dense pass
   long long accepted = 0;        // scored at least min_score
   long long rejected = 0;        // scored below
+  long long gated = 0;           // scored enough but asked for more correction than drift explains
   long long verified = 0;        // accepted and confirmed by a second, agreeing closure
   long long removed = 0;         // accepted, then dropped as outliers after optimisation
   long long optimizations = 0;
@@ -121,7 +131,7 @@ class PoseGraph {
   // The dense pass (see PoseGraphOptions::dense_search).
   void DenseSearch();
   // Adds a constraint directly (tests inject false loop closures this way).
-  void AddConstraint(const Constraint& constraint) { constraints_.push_back(constraint); }
+  void AddConstraint(const Constraint& constraint);
   // Optimises (with outlier removal) now.
   // Loop closures that stay far off after optimisation are removed only when `remove_outliers`
   // (at the end): early in a loop, true closures are far off too, before the graph has bent.
@@ -137,12 +147,23 @@ class PoseGraph {
     return core::Compose(local_to_global_, local);
   }
 
+  // The length of the shortest way from the node to the submap through the graph: along the
+  // trajectory (the distance local SLAM travelled), and free across loop closures already
+  // optimised (Tied). Infinity when it is longer than `bound`.
+  double GraphDistance(int node, int submap, double bound) const;
+  // Whether a match that puts the node at `implied` (global) asks for no more correction of the
+  // current estimate than drift along the graph could explain (PoseGraphOptions::drift_per_metre).
+  bool WithinDrift(int node, int submap, const core::Pose2& implied) const;
+
  private:
   void SearchLoop(int node, int submap, const BranchAndBoundOptions& window, double min_score,
                   bool needs_verification);
   // The whitening of a loop closure from its match's Hessian (see anisotropic_loops).
   std::optional<std::array<double, 9>> LoopInformation(const std::array<double, 9>& match_hessian,
                                                        double submap_theta) const;
+  // An intra-submap constraint, or a loop closure that was in the graph at the last
+  // optimisation (a newer one has not moved the estimate yet).
+  bool Tied(int index) const;
   // Marks the new loop closure `index` and the earlier ones it agrees with as verified.
   void Verify(int index);
   bool Sampled(double ratio);
@@ -152,6 +173,8 @@ class PoseGraph {
   // each pair further weighted by its node's novelty.
   void SearchSampled(const std::vector<std::pair<int, int>>& pairs, int cap);
   double Novelty(const core::Pose2& local) const;
+  // Appends a constraint and indexes it by node and submap.
+  void Push(const Constraint& constraint);
   std::vector<PoseEdge> Edges(int submap_count) const;
   void RemoveOutliers(const std::vector<core::Pose2>& poses, int submap_count);
 
@@ -162,6 +185,11 @@ class PoseGraph {
   std::map<int, core::Pose2> submap_global_;
   std::map<int, std::unique_ptr<PrecomputationStack>> stacks_;
   std::map<int, std::vector<int>> loops_by_submap_;  // indices into constraints_
+  std::vector<std::vector<int>> constraints_by_node_, constraints_by_submap_;
+  std::vector<std::pair<int, int>> submap_span_;  // first and last node inserted in each submap
+  std::vector<double> travel_;
+  std::vector<char> optimized_;  // per constraint: verified and kept at the last optimisation  //
+                                 // each node's distance along the trajectory (local SLAM)
   core::Pose2 local_to_global_;
   double sample_accumulator_ = 0;
   int nodes_since_optimization_ = 0;
