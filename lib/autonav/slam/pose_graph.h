@@ -36,11 +36,10 @@ struct PoseGraphOptions {
   // novelty_distance (or its turn over novelty_angle), at most 1. A log recorded at 5 Hz has
   // nodes 7 cm apart that see almost the same scan; searching each as fully as a node a metre on
   // spent the run on repeated searches. 0 turns it off (every node counts fully).
-  // Off by default (0): measured 2026-12-17, 0.5 m / 20° ran the environment-1 sim log at 24x
-  // real time instead of 14x with the same ATE, but broke the map of an environment-2
-  // exploration (ATE 0.05 -> 0.55 m; that log swings as much under other small changes of the
-  // search, e.g. loop_sampling=0.32). 0.5 suits dense logs in worlds without look-alike rooms.
-  double novelty_distance = 0;        // m
+  // Measured 2026-12-17: 0.5 m / 20° runs the environment-1 sim log in 6.1 s instead of 9.5 s
+  // (22x real time) with the same ATE. It was off until the drift gate below: without it, the
+  // sparser search let an aliased closure break an environment-2 exploration (0.05 -> 0.55 m).
+  double novelty_distance = 0.5;      // m
   double novelty_angle = 0.35;        // rad (20°)
   RefineOptions refine{1, 1, 1, 30};  // sub-cell refinement of a loop-closure match
   int optimize_every = 30;            // nodes between optimisations
