@@ -121,6 +121,40 @@ TEST(SmtPlanner, AutoStepsFindsTheMinimalM) {
   }
 }
 
+// The visibility-graph hint changes which M are asked, not the answer: the same minimal M, proved
+// by an unsat M - 1, with fewer queries than doubling from the lower bound.
+TEST(SmtPlanner, AutoStepsFromTheVisgraphHintFindsTheSameMinimalM) {
+  struct Case {
+    const char* map;
+    Vec2 start, goal;
+    double inflate, max_step;
+  };
+  for (const Case& c : {Case{"maps/door.yaml", {0.5, 0.5}, {1.6, 1.5}, 0.15, 0.5},
+                        Case{"maps/door.yaml", {0.5, 0.5}, {1.6, 1.5}, 0.15, 0.2},
+                        Case{"maps/shapes.yaml", {0.45, 0.1}, {0.7, 0.7}, 0.03, 0.2}}) {
+    grid::Map map = io::ReadMap(Data(c.map));
+    SmtPlanOptions o;
+    o.max_step = c.max_step;
+    o.explain = 0;
+    int steps[2], queries[2];
+    for (int hint : {0, 1}) {
+      o.hint = hint;
+      SmtPlanner planner(o);
+      planner.SetMap(map, c.inflate, true);
+      PlanResult r = planner.Solve({c.start, c.goal});
+      ASSERT_EQ(r.status, Status::kSolved) << c.map << " hint " << hint;
+      const SmtReport& rep = planner.report();
+      EXPECT_TRUE(rep.minimal) << c.map << " hint " << hint;
+      EXPECT_TRUE(Valid(map, r.plan, c.inflate, c.start, c.goal));
+      EXPECT_EQ(rep.upper_hint > 0, hint == 1);
+      steps[hint] = rep.steps;
+      queries[hint] = static_cast<int>(rep.queries.size());
+    }
+    EXPECT_EQ(steps[0], steps[1]) << c.map << " V " << c.max_step;
+    EXPECT_LE(queries[1], queries[0]) << c.map << " V " << c.max_step;
+  }
+}
+
 // A query that times out in the --steps auto search is not fatal: a solver that answers
 // "unknown" for M - 1 (and z3 otherwise) leaves the same M, reported as not proved minimal; one
 // that never answers makes the search fail with a solver error (exit 3).

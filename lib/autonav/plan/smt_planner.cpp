@@ -244,6 +244,7 @@ SmtPlanner::SmtPlanner(SmtPlanOptions options) : options_(std::move(options)) {
   params_.Declare("max_steps", &options_.max_steps, 1, "largest M that steps=0 tries");
   params_.Declare("margin", &options_.margin, 0, "clearance beyond the radius, m");
   params_.Declare("timeout", &options_.timeout, 0, "seconds per solver query, 0 = none");
+  params_.Declare("hint", &options_.hint, 0, "1 = steps=0 asks first at the visgraph path's M");
   params_.Declare("lazy", &options_.lazy, 0, "1 = add obstacles as plans hit them");
   params_.Declare("near", &options_.near, 0, "lazy: first obstacles within this of A*, 0 = V");
   params_.Declare("shortcut", &options_.shortcut, 0, "1 = drop way-points an-check allows");
@@ -425,6 +426,32 @@ std::vector<char> SmtPlanner::InitialSet(const Query& query) {
     }
   }
   return active;
+}
+
+std::optional<int> SmtPlanner::UpperHint(const Query& query, const core::Rect& bounds) const {
+  std::unique_ptr<Planner> visgraph = MakeVisibilityGraphPlanner();
+  Environment env;
+  env.obstacles = &obstacles_;
+  // A hair beyond the formula's own inflation, so that the path is strictly clear of it.
+  env.inflate = inflate_ + options_.margin + 1e-3;
+  env.bounds = bounds;
+  visgraph->Setup(env);
+  PlanResult r = visgraph->Solve(query);
+  if (r.status != Status::kSolved) return std::nullopt;
+  long long moves = 0;
+  for (size_t i = 1; i < r.plan.points.size(); ++i) {
+    const core::Vec2 &a = r.plan.points[i - 1], &b = r.plan.points[i];
+    const double linf = std::max(std::fabs(b.x - a.x), std::fabs(b.y - a.y));
+    if (!(linf > 0)) continue;
+    // Equal moves, each strictly shorter than max_step along both axes.
+    moves += static_cast<long long>(std::floor(linf / options_.max_step)) + 1;
+  }
+  // Not a proof: the faces encoding wants each move beyond one face of every rectangle, which a
+  // move passing a corner diagonally is not (the solver places its way-points better than equal
+  // cuts do, so the hint is mostly within a move or two of the minimum, above or below it).
+  // Counting an extra way-point per such pass gives a true bound, but one 40-70% above the
+  // minimum on the bench worlds, which cost more queries than it saved.
+  return static_cast<int>(std::clamp<long long>(moves, 1, 100000));
 }
 
 SmtPlanner::Attempt SmtPlanner::Try(int steps, const Query& query, std::vector<char>* active) {
@@ -730,7 +757,13 @@ PlanResult SmtPlanner::Solve(const Query& query) {
     int cap = static_cast<int>(o.max_steps);
     int lo = report_.lower_bound - 1;  // fewer moves cannot reach the goal
     int m = report_.lower_bound;
+    if (o.hint != 0) {
+      std::optional<int> hint = UpperHint(query, whole.waypoint_bounds);
+      report_.upper_hint = hint.value_or(0);
+      if (hint && *hint > m) m = *hint;
+    }
     int unsat_below = lo;  // the largest M answered unsat (or below the bound)
+    int up = 1;            // the step above an unsat hint
     std::optional<Attempt> last_unknown;
     for (;;) {
       if (m > cap) {
@@ -750,18 +783,31 @@ PlanResult SmtPlanner::Solve(const Query& query) {
         last_unsat = std::move(a);
       }
       // Doubling, but by a quarter from 64 moves on: the formula grows with M times the
-      // obstacles each segment can reach, and a long path's overshoot costs the most.
-      m = m < 64 ? 2 * m : m + (m + 3) / 4;
+      // obstacles each segment can reach, and a long path's overshoot costs the most. Above an
+      // unsat hint by 1, 2, 4, ... moves: the hint's path is nearly a plan.
+      if (m >= report_.upper_hint && report_.upper_hint > report_.lower_bound && m < 64) {
+        m += up;
+        up *= 2;
+      } else {
+        m = m < 64 ? 2 * m : m + (m + 3) / 4;
+      }
     }
     if (best) {
       int hi = best->steps;
+      // Down from a sat hint one move at a time (from the fourth by 2, 4, ...) while sat: the
+      // hint is usually within a move or two of the minimum, and a query below the minimum is
+      // the hardest kind, so the fewer of those the better. Then (and otherwise) bisection.
+      bool gallop = hi == report_.upper_hint;
+      int step = 1, down = 0;
       while (hi - lo > 1) {
-        int mid = lo + (hi - lo) / 2;
+        int mid = gallop ? std::max(lo + 1, hi - step) : lo + (hi - lo) / 2;
         Attempt a = Try(mid, query, &active);
         if (a.sat) {
           hi = mid;
           best = std::move(a);
+          if (++down >= 3) step *= 2;
         } else {
+          gallop = false;
           lo = mid;
           if (!a.unknown) unsat_below = std::max(unsat_below, mid);
         }
@@ -851,6 +897,7 @@ void AddSmtStats(const SmtReport& r, core::Stats* stats) {
   stats->Set("smt_obstacles", static_cast<long long>(r.obstacles));
   stats->Set("smt_lower_bound", static_cast<long long>(r.lower_bound));
   stats->Set("smt_linf_bound", static_cast<long long>(r.linf_bound));
+  stats->Set("smt_upper_hint", static_cast<long long>(r.upper_hint));
   stats->Set("smt_steps", static_cast<long long>(r.steps));
   stats->Set("smt_minimal", r.minimal);
   stats->Set("smt_optimized", r.optimized);

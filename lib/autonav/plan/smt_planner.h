@@ -3,6 +3,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -31,6 +32,10 @@ struct SmtPlanOptions {
   double steps = 0;                // M; 0 searches the smallest M with a plan (--steps auto)
   double max_steps = 64;           // --steps auto gives up above this M
   double margin = 1e-3;            // clearance beyond the robot radius, as an-encode --margin
+  // --steps auto: 1 asks first at the M of the visibility-graph path (its segments cut into
+  // moves), which is usually sat and close to the minimum, so that the search bisects from there
+  // instead of doubling past the minimum into formulas twice the size.
+  double hint = 1;
   double lazy = 0;      // 1: encode only the obstacles near a candidate path, add hit ones
   double near = 0;      // lazy: "near" is within this distance; 0 means max_step
   double shortcut = 1;  // 1: drop way-points while an-check stays green
@@ -68,6 +73,7 @@ struct SmtReport {
   int obstacles = 0;     // rectangles of the map (an-analyze --method cover)
   int linf_bound = 0;    // the smallest M with M * max_step > L-inf(start, goal)
   int lower_bound = 0;   // the larger of linf_bound and smt::GeodesicStepBound
+  int upper_hint = 0;    // M of the visibility-graph path (SmtPlanOptions::hint); 0 for none
   int steps = -1;        // M of the plan; -1 when there is none
   bool minimal = false;  // M - 1 moves have no plan: unsat was proved or M is the lower bound
   int rounds = 0;        // lazy rounds at the final M
@@ -125,6 +131,8 @@ class SmtPlanner : public Planner {
   void Explain(const Attempt& unsat, const Query& query);
   bool Core(const Attempt& unsat);
   std::vector<char> InitialSet(const Query& query);
+  // The moves the visibility-graph path among the inflated rectangles needs, if there is one.
+  std::optional<int> UpperHint(const Query& query, const core::Rect& bounds) const;
   core::Plan Shortcut(const core::Plan& plan) const;
   std::string Stem(int steps, int round) const;
 
