@@ -221,7 +221,6 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
     Push({Constraint::Kind::kLoop, submap, node, core::Between(s.local_pose, fine.pose),
           match->score, false, verified, LoopInformation(fine.match_hessian, s.local_pose.theta)});
     ++counts_.accepted;
-    loops_by_submap_[submap].push_back(static_cast<int>(constraints_.size()) - 1);
     if (verified)
       ++counts_.verified;
     else
@@ -246,9 +245,11 @@ bool PoseGraph::WithinDrift(int node, int submap, const core::Pose2& implied) co
 
 void PoseGraph::Verify(int index) {
   const Constraint& c = constraints_[index];
-  for (int other : loops_by_submap_[c.submap]) {
+  for (int other : constraints_by_submap_[c.submap]) {
     Constraint& o = constraints_[other];
-    if (other == index || o.removed || std::abs(o.node - c.node) > options_.verify_window) continue;
+    if (other == index || o.kind != Constraint::Kind::kLoop || o.removed ||
+        std::abs(o.node - c.node) > options_.verify_window)
+      continue;
     // The motion between the two nodes as local SLAM saw it, and as the two matches imply it.
     const core::Pose2 odometry = core::Between(nodes_[o.node].local, nodes_[c.node].local);
     const core::Pose2 implied = core::Between(o.relative, c.relative);

@@ -183,7 +183,7 @@ class PoseGraph {
   std::vector<Constraint> constraints_;
   std::map<int, core::Pose2> submap_global_;
   std::map<int, std::unique_ptr<PrecomputationStack>> stacks_;
-  std::map<int, std::vector<int>> loops_by_submap_;  // indices into constraints_
+  // Indices into constraints_ of each node's and each submap's constraints.
   std::vector<std::vector<int>> constraints_by_node_, constraints_by_submap_;
   std::vector<std::pair<int, int>> submap_span_;  // first and last node inserted in each submap
   std::vector<double> travel_;
