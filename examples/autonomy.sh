@@ -74,7 +74,11 @@ an-render "$out/map.yaml" --trajectory "$out/explore-truth.csv:green:truth" \
 # 3. Find the robot on that map from the last third of the log, without being told where.
 scans=$(grep -c '^FLASER\|^ROBOTLASER1' "$out/explore.clf")
 skip=$((scans * 2 / 3))
+# A filter update every 0.1 m or 15 degrees instead of amcl's 0.2 m / 30: in a building of
+# look-alike rooms the global start needs the evidence (measured on two environment-2 maps: 8/10
+# and 7/10 particle seeds converged at the defaults, 10/10 and 10/10 with these).
 stage localize an-localize "$out/map.yaml" "$out/explore.clf" --global --skip "$skip" \
+  --update-min-d 0.1 --update-min-a 0.26 \
   --seed "$seed" -o "$out/localize.csv" --particles-out "$out/particles.csv" -q
 an-render "$out/map.yaml" --trajectory "$out/localize.csv:red:an-localize --global" \
   --particles "$out/particles.csv" -o "$out/3-localize.png" -q
