@@ -762,6 +762,7 @@ PlanResult SmtPlanner::Solve(const Query& query) {
       report_.upper_hint = hint.value_or(0);
       if (hint && *hint > m) m = *hint;
     }
+    const bool from_hint = m > report_.lower_bound;
     int unsat_below = lo;  // the largest M answered unsat (or below the bound)
     int up = 1;            // the step above an unsat hint
     std::optional<Attempt> last_unknown;
@@ -785,7 +786,7 @@ PlanResult SmtPlanner::Solve(const Query& query) {
       // Doubling, but by a quarter from 64 moves on: the formula grows with M times the
       // obstacles each segment can reach, and a long path's overshoot costs the most. Above an
       // unsat hint by 1, 2, 4, ... moves: the hint's path is nearly a plan.
-      if (m >= report_.upper_hint && report_.upper_hint > report_.lower_bound && m < 64) {
+      if (from_hint && m < 64) {
         m += up;
         up *= 2;
       } else {
@@ -797,7 +798,7 @@ PlanResult SmtPlanner::Solve(const Query& query) {
       // Down from a sat hint one move at a time (from the fourth by 2, 4, ...) while sat: the
       // hint is usually within a move or two of the minimum, and a query below the minimum is
       // the hardest kind, so the fewer of those the better. Then (and otherwise) bisection.
-      bool gallop = hi == report_.upper_hint;
+      bool gallop = from_hint && hi == report_.upper_hint;
       int step = 1, down = 0;
       while (hi - lo > 1) {
         int mid = gallop ? std::max(lo + 1, hi - step) : lo + (hi - lo) / 2;

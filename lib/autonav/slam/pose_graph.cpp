@@ -70,7 +70,8 @@ void PoseGraph::Push(const Constraint& c) {
 bool PoseGraph::Tied(int index) const {
   const Constraint& c = constraints_[index];
   if (c.kind == Constraint::Kind::kIntra) return true;
-  return index < static_cast<int>(optimized_.size()) && optimized_[index] && !c.removed;
+  // Removal happens only inside Optimize, which then refreshes optimized_.
+  return index < static_cast<int>(optimized_.size()) && optimized_[index];
 }
 
 double PoseGraph::GraphDistance(int node, int submap, double bound) const {
@@ -92,6 +93,7 @@ double PoseGraph::GraphDistance(int node, int submap, double bound) const {
   // A submap sits, along the trajectory, at the middle of its nodes: reaching it from one of them
   // costs their distance along the trajectory, so two overlapping submaps are no shortcut.
   auto centre = [&](int s) {
+    if (s >= static_cast<int>(submap_span_.size())) return 0.0;  // no node inserted (injected)
     const auto [first, last] = submap_span_[s];
     return last < 0 ? 0.0 : 0.5 * (travel_[first] + travel_[last]);
   };

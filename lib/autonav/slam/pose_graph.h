@@ -65,16 +65,16 @@ struct PoseGraphOptions {
   int anisotropic_loops = 1;  // 0: fixed sigmas
   double loop_max_sigma = 2;  // m
   double verify_translation = 0.1, verify_translation_per_metre = 0.05;
+  double verify_rotation = 0.05;
   // A loop closure must not ask the current estimate to move more than the drift that can have
   // built up since the node and the submap were last tied together: drift_translation plus
   // drift_per_metre of the shortest way between them through the graph (along the trajectory,
-  // or across verified loop closures), and likewise for the heading. Aliasing worlds (a row of
-  // identical rooms, a corridor with doors at a fixed pitch) give matches that score as well as
-  // true ones, agree with their neighbours, and lie metres off a graph that is only centimetres
-  // wrong. 0 turns it off.
+  // free across loop closures already optimised), and likewise for the heading. Aliasing worlds (a
+  // row of identical rooms, a corridor with doors at a fixed pitch) give matches that score as well
+  // as true ones, agree with their neighbours, and lie metres off a graph that is only centimetres
+  // wrong. drift_per_metre = 0 turns it off.
   double drift_translation = 0.3, drift_per_metre = 0.05;        // m, m/m
   double drift_rotation = 0.1, drift_rotation_per_metre = 0.01;  // rad, rad/m
-  double verify_rotation = 0.05;
 };
 
 struct PoseGraphNode {
@@ -186,9 +186,8 @@ class PoseGraph {
   // Indices into constraints_ of each node's and each submap's constraints.
   std::vector<std::vector<int>> constraints_by_node_, constraints_by_submap_;
   std::vector<std::pair<int, int>> submap_span_;  // first and last node inserted in each submap
-  std::vector<double> travel_;
-  std::vector<char> optimized_;  // per constraint: verified and kept at the last optimisation  //
-                                 // each node's distance along the trajectory (local SLAM)
+  std::vector<double> travel_;   // each node's distance along the trajectory (local SLAM)
+  std::vector<char> optimized_;  // per constraint: verified and kept at the last optimisation
   core::Pose2 local_to_global_;
   double sample_accumulator_ = 0;
   int nodes_since_optimization_ = 0;
