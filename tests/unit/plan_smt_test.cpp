@@ -155,6 +155,44 @@ TEST(SmtPlanner, AutoStepsFromTheVisgraphHintFindsTheSameMinimalM) {
   }
 }
 
+// The incremental search (one formula, "at most M moves" by assumptions in one z3 context)
+// proves the same minimal M as one formula per M, and every query it kept replays: the file of
+// an assumption query, solved on its own by z3, gives the same answer.
+TEST(SmtPlanner, IncrementalSearchFindsTheSameMinimalMAndItsFilesReplay) {
+  grid::Map map = io::ReadMap(Data("maps/door.yaml"));
+  Vec2 start{0.5, 0.5}, goal{1.6, 1.5};
+  SmtPlanOptions o;
+  o.max_step = 0.2;
+  o.explain = 0;
+  int steps[2];
+  for (int incremental : {0, 1}) {
+    o.incremental = incremental;
+    o.keep_formulas = TempDir("incremental-" + std::to_string(incremental));
+    SmtPlanner planner(o);
+    planner.SetMap(map, 0.15, true);
+    PlanResult r = planner.Solve({start, goal});
+    ASSERT_EQ(r.status, Status::kSolved);
+    const SmtReport& rep = planner.report();
+    EXPECT_TRUE(rep.minimal);
+    EXPECT_TRUE(Valid(map, r.plan, 0.15, start, goal));
+    EXPECT_EQ(rep.incremental_steps > 0, incremental == 1);
+    if (incremental == 1) {
+      EXPECT_GE(rep.incremental_steps, rep.steps);
+      int asked = 0;
+      for (const SmtQuery& q : rep.queries) {
+        if (q.steps >= rep.incremental_steps) continue;
+        ++asked;
+        smt::SolveResult alone = smt::Solve({}, q.formula, Slurp(q.formula));
+        EXPECT_EQ(smt::StatusName(alone.status), q.answer) << q.formula;
+        EXPECT_NE(Slurp(q.formula).find("within_" + std::to_string(q.steps)), std::string::npos);
+      }
+      EXPECT_GE(asked, 2);  // the minimal M and M - 1, at least
+    }
+    steps[incremental] = rep.steps;
+  }
+  EXPECT_EQ(steps[0], steps[1]);
+}
+
 // A query that times out in the --steps auto search is not fatal: a solver that answers
 // "unknown" for M - 1 (and z3 otherwise) leaves the same M, reported as not proved minimal; one
 // that never answers makes the search fail with a solver error (exit 3).

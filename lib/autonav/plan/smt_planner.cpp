@@ -245,6 +245,8 @@ SmtPlanner::SmtPlanner(SmtPlanOptions options) : options_(std::move(options)) {
   params_.Declare("margin", &options_.margin, 0, "clearance beyond the radius, m");
   params_.Declare("timeout", &options_.timeout, 0, "seconds per solver query, 0 = none");
   params_.Declare("hint", &options_.hint, 0, "1 = steps=0 asks first at the visgraph path's M");
+  params_.Declare("incremental", &options_.incremental, 0,
+                  "1 = steps=0 asks one formula by assumptions (built-in z3)");
   params_.Declare("lazy", &options_.lazy, 0, "1 = add obstacles as plans hit them");
   params_.Declare("near", &options_.near, 0, "lazy: first obstacles within this of A*, 0 = V");
   params_.Declare("shortcut", &options_.shortcut, 0, "1 = drop way-points an-check allows");
@@ -306,14 +308,7 @@ SmtPlanner::Attempt SmtPlanner::SolveSubset(int steps, int round, const Query& q
       out.Commit();
     }
   }
-  smt::EncodeOptions eo;
-  eo.start = query.start;
-  eo.goal = query.goal;
-  eo.steps = steps;
-  eo.max_step = options_.max_step;
-  eo.inflate = inflate_;
-  eo.margin = options_.margin;
-  eo.encoding = options_.encoding;
+  smt::EncodeOptions eo = EncodeOptionsFor(steps, query);
   if (optimizing_) {
     eo.objective = options_.objective;
     eo.metric = options_.metric;
@@ -341,16 +336,97 @@ void SmtPlanner::SolveFormula(const smt::Formula& formula, const smt::FormulaCou
   io::WriteSmtLib(text, formula);
   a->text = text.str();
 
-  std::string path = "-", response_path = a->stem + ".response.txt";
+  std::string path = "-";
   if (!dir.empty()) {
     path = dir + "/" + a->stem + ".smt2";
-    response_path = dir + "/" + response_path;
     WriteText(path, a->text);
   }
   smt::SolveOptions so;
   so.solver = options_.solver;
   so.timeout = options_.timeout;
-  smt::SolveResult solved = smt::Solve(so, path, a->text);
+  Record(smt::Solve(so, path, a->text), counts, path, a);
+}
+
+smt::EncodeOptions SmtPlanner::EncodeOptionsFor(int steps, const Query& query) const {
+  smt::EncodeOptions eo;
+  eo.start = query.start;
+  eo.goal = query.goal;
+  eo.steps = steps;
+  eo.max_step = options_.max_step;
+  eo.inflate = inflate_;
+  eo.margin = options_.margin;
+  eo.encoding = options_.encoding;
+  return eo;
+}
+
+void SmtPlanner::StartSession(int steps, const Query& query) {
+  std::vector<int> all(obstacles_.rects.size());
+  for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  smt::EncodeResult encoded = smt::Encode(EncodeOptionsFor(steps, query), obstacles_, source_);
+  std::ostringstream text;
+  io::WriteSmtLib(text, encoded.formula);
+  session_text_ = text.str();
+  const size_t check = session_text_.find("\n(check-sat)");
+  if (check == std::string::npos) return;
+  // Every model ends at the goal and stays there once it is reached (the Goal family), so
+  // "at most m moves" is "way-point m is the goal".
+  std::string prefix = session_text_.substr(0, check + 1);
+  for (int m = 1; m < steps; ++m) {
+    const std::string t = std::to_string(m);
+    prefix += "(declare-const within_" + t + " Bool)\n(assert (=> within_" + t + " (and (= x_" + t +
+              " " + io::SmtLibReal(query.goal.x) + ") (= y_" + t + " " +
+              io::SmtLibReal(query.goal.y) + "))))\n";
+  }
+  session_ = std::make_unique<smt::Z3Session>(std::move(prefix));
+  session_steps_ = steps;
+  session_goal_ = query.goal;
+  session_counts_ = encoded.counts;
+  report_.incremental_steps = steps;
+}
+
+SmtPlanner::Attempt SmtPlanner::SessionTry(int steps) {
+  Attempt a;
+  a.steps = steps;
+  a.stem = Stem(steps, 0);
+  for (size_t k = 0; k < obstacles_.rects.size(); ++k) a.ids.push_back(static_cast<int>(k));
+  // The file a reader replays: the session's formula with this query's assumption asserted.
+  const size_t check = session_text_.find("\n(check-sat)") + 1;
+  const size_t values_end = session_text_.find('\n', session_text_.find("(get-value", check));
+  const std::string get_value =
+      session_text_.substr(check, values_end - check).substr(std::string("(check-sat)\n").size());
+  const std::string t = std::to_string(steps);
+  const std::string goal = "(and (= x_" + t + " " + io::SmtLibReal(session_goal_.x) + ") (= y_" +
+                           t + " " + io::SmtLibReal(session_goal_.y) + "))";
+  a.text = session_text_;
+  if (steps < session_steps_)
+    a.text.insert(check, "; incremental: asked of the " + std::to_string(session_steps_) +
+                             "-move formula as (check-sat-assuming (within_" + t + "))\n" +
+                             "(assert (! " + goal + " :named within_" + t + "))\n");
+  std::string path = "-";
+  if (!options_.keep_formulas.empty()) {
+    path = options_.keep_formulas + "/" + a.stem + ".smt2";
+    WriteText(path, a.text);
+  }
+  smt::SolverRun run = session_->Run(
+      steps < session_steps_ ? "(check-sat-assuming (within_" + t + "))\n" : "(check-sat)\n",
+      options_.timeout);
+  // The values only after a sat answer (z3 prints an error for get-value after unsat).
+  if (run.end == smt::SolverRun::End::kExited && run.output.rfind("sat\n", 0) == 0) {
+    smt::SolverRun values = session_->Run(get_value + "\n", 0);
+    run.output += values.output;
+    run.seconds += values.seconds;
+  }
+  smt::SolveResult solved = smt::Classify("z3", run, options_.timeout);
+  // An interrupted context is not reused: later queries get formulas of their own.
+  if (run.end == smt::SolverRun::End::kTimedOut) session_.reset();
+  Record(solved, session_counts_, path, &a);
+  return a;
+}
+
+void SmtPlanner::Record(const smt::SolveResult& solved, const smt::FormulaCounts& counts,
+                        const std::string& path, Attempt* a) {
+  const std::string& dir = options_.keep_formulas;
+  const std::string response_path = (dir.empty() ? "" : dir + "/") + a->stem + ".response.txt";
   SmtQuery q;
   q.steps = a->steps;
   q.round = a->round;
@@ -455,6 +531,11 @@ std::optional<int> SmtPlanner::UpperHint(const Query& query, const core::Rect& b
 }
 
 SmtPlanner::Attempt SmtPlanner::Try(int steps, const Query& query, std::vector<char>* active) {
+  if (session_ && steps <= session_steps_ && !optimizing_) {
+    report_.rounds = 1;
+    report_.encoded = static_cast<int>(obstacles_.rects.size());
+    return SessionTry(steps);
+  }
   if (!options_.lazy) {
     std::vector<int> all(obstacles_.rects.size());
     for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
@@ -688,6 +769,7 @@ SmtPlanner::Attempt SmtPlanner::Refine(Attempt best) {
 PlanResult SmtPlanner::Solve(const Query& query) {
   if (map_ == nullptr) throw core::UsageError("smt: Setup() was not called");
   report_ = {};
+  session_.reset();
   report_.obstacles = static_cast<int>(obstacles_.rects.size());
   const SmtPlanOptions& o = options_;
   if (!(o.max_step > 0)) {
@@ -761,6 +843,8 @@ PlanResult SmtPlanner::Solve(const Query& query) {
       std::optional<int> hint = UpperHint(query, whole.waypoint_bounds);
       report_.upper_hint = hint.value_or(0);
       if (hint && *hint > m) m = *hint;
+      if (hint && o.incremental != 0 && !o.lazy && o.solver == "z3")
+        StartSession(std::min(cap, std::max(m, *hint + 2 + *hint / 32)), query);
     }
     const bool from_hint = m > report_.lower_bound;
     int unsat_below = lo;  // the largest M answered unsat (or below the bound)
@@ -816,6 +900,7 @@ PlanResult SmtPlanner::Solve(const Query& query) {
       report_.minimal = unsat_below == best->steps - 1;
     }
     search_tolerates_unknown_ = false;
+    session_.reset();
     if (!best && last_unknown) {
       throw core::SolverError("no answer within the time limit (" +
                               std::to_string(last_unknown->steps) + " steps)");
@@ -899,6 +984,7 @@ void AddSmtStats(const SmtReport& r, core::Stats* stats) {
   stats->Set("smt_lower_bound", static_cast<long long>(r.lower_bound));
   stats->Set("smt_linf_bound", static_cast<long long>(r.linf_bound));
   stats->Set("smt_upper_hint", static_cast<long long>(r.upper_hint));
+  stats->Set("smt_incremental_steps", static_cast<long long>(r.incremental_steps));
   stats->Set("smt_steps", static_cast<long long>(r.steps));
   stats->Set("smt_minimal", r.minimal);
   stats->Set("smt_optimized", r.optimized);

@@ -15,6 +15,8 @@
 #include "autonav/plan/grid_graph.h"
 #include "autonav/plan/planner.h"
 #include "autonav/smt/formula.h"
+#include "autonav/smt/problem.h"
+#include "autonav/smt/solver.h"
 
 namespace autonav::plan {
 
@@ -36,6 +38,11 @@ struct SmtPlanOptions {
   // moves), which is usually sat and close to the minimum, so that the search bisects from there
   // instead of doubling past the minimum into formulas twice the size.
   double hint = 1;
+  // --steps auto from the hint with the built-in z3 (not lazy): 1 encodes once, at the hint plus
+  // 2 + hint/32 moves, and asks "at most M moves" of that formula in one z3 context by
+  // assumptions (check-sat-assuming), which keeps what z3 learnt from one M to the next; a
+  // larger M than that formula's gets a formula of its own. 0: one formula per M.
+  double incremental = 1;
   double lazy = 0;      // 1: encode only the obstacles near a candidate path, add hit ones
   double near = 0;      // lazy: "near" is within this distance; 0 means max_step
   double shortcut = 1;  // 1: drop way-points while an-check stays green
@@ -70,15 +77,16 @@ struct SmtQuery {
 // What the last Solve() did, for --stats and messages.
 struct SmtReport {
   std::vector<SmtQuery> queries;
-  int obstacles = 0;     // rectangles of the map (an-analyze --method cover)
-  int linf_bound = 0;    // the smallest M with M * max_step > L-inf(start, goal)
-  int lower_bound = 0;   // the larger of linf_bound and smt::GeodesicStepBound
-  int upper_hint = 0;    // M of the visibility-graph path (SmtPlanOptions::hint); 0 for none
-  int steps = -1;        // M of the plan; -1 when there is none
-  bool minimal = false;  // M - 1 moves have no plan: unsat was proved or M is the lower bound
-  int rounds = 0;        // lazy rounds at the final M
-  int refinements = 0;   // lazy: times a plan hit unencoded obstacles and they were added
-  int encoded = 0;       // rectangles in the final formula
+  int obstacles = 0;          // rectangles of the map (an-analyze --method cover)
+  int linf_bound = 0;         // the smallest M with M * max_step > L-inf(start, goal)
+  int lower_bound = 0;        // the larger of linf_bound and smt::GeodesicStepBound
+  int upper_hint = 0;         // M of the visibility-graph path (SmtPlanOptions::hint); 0 for none
+  int incremental_steps = 0;  // M of the formula asked by assumptions (incremental); 0: none
+  int steps = -1;             // M of the plan; -1 when there is none
+  bool minimal = false;       // M - 1 moves have no plan: unsat was proved or M is the lower bound
+  int rounds = 0;             // lazy rounds at the final M
+  int refinements = 0;        // lazy: times a plan hit unencoded obstacles and they were added
+  int encoded = 0;            // rectangles in the final formula
   int waypoints_before_shortcut = 0;
   bool optimized = false;       // the plan came from the --objective length query
   int objective_steps = 0;      // M of the objective query
@@ -125,6 +133,15 @@ class SmtPlanner : public Planner {
                       const std::string& stem = "");
   // Writes and solves `formula` (kept as `a.stem`.smt2); fills a.sat, a.plan and a.model.
   void SolveFormula(const smt::Formula& formula, const smt::FormulaCounts& counts, Attempt* a);
+  // Books a solver's answer to a->text (kept as `path`, "-" when not kept): the query record,
+  // the response file, a.sat, a.plan and a.model.
+  void Record(const smt::SolveResult& solved, const smt::FormulaCounts& counts,
+              const std::string& path, Attempt* a);
+  smt::EncodeOptions EncodeOptionsFor(int steps, const Query& query) const;
+  // SmtPlanOptions::incremental: the formula of `steps` moves over every obstacle, read into one
+  // z3 context with an assumption within_<m> (way-point m is the goal) for each smaller m.
+  void StartSession(int steps, const Query& query);
+  Attempt SessionTry(int steps);
   // --objective length's convex refinements of the objective query's plan.
   Attempt Refine(Attempt best);
   Attempt Tighten(Attempt best);
@@ -149,7 +166,12 @@ class SmtPlanner : public Planner {
   bool search_tolerates_unknown_ = false;  // --steps auto: a timed-out query is not fatal
   // Lazy search: per M, the (segment, obstacle id) pairs kept beyond the geodesic band.
   std::map<int, std::set<std::pair<int, int>>> forced_;
-  bool optimizing_ = false;  // SolveSubset adds the objective
+  bool optimizing_ = false;                  // SolveSubset adds the objective
+  std::unique_ptr<smt::Z3Session> session_;  // SmtPlanOptions::incremental
+  int session_steps_ = 0;
+  core::Vec2 session_goal_;
+  std::string session_text_;  // the session's formula as a file (check-sat and get-value)
+  smt::FormulaCounts session_counts_;
   SmtReport report_;
 };
 

@@ -39,6 +39,25 @@ class Solver {
 // can deadlock (seen here: `z3 -t:2000` on a hard QF_NIA query hangs for good).
 std::unique_ptr<Solver> MakeBuiltinZ3();
 
+// The built-in z3 kept open over several queries of one formula: `prefix` (declarations and
+// assertions, no check-sat) is read by the first Run, and every Run evaluates its `commands`
+// (e.g. "(check-sat-assuming (within_7))" and a get-value) in the same context, which keeps what
+// z3 learnt from the earlier queries. Prints exactly what a z3 process reading prefix and all the
+// commands so far would print for these commands. After a run that timed out the context may be
+// unusable: start a new session.
+class Z3Session {
+ public:
+  explicit Z3Session(std::string prefix);
+  ~Z3Session();
+  Z3Session(const Z3Session&) = delete;
+  Z3Session& operator=(const Z3Session&) = delete;
+  SolverRun Run(const std::string& commands, double timeout);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 // Any command that reads an SMT-LIB file. The command is split into words on blanks ('...'
 // and "..." group words, nothing is expanded, no shell runs). A `{}` word is replaced by the
 // formula's path; otherwise the path is appended as the last argument, unless the command

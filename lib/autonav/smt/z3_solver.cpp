@@ -225,4 +225,34 @@ class BuiltinZ3 : public Solver {
 
 std::unique_ptr<Solver> MakeBuiltinZ3() { return std::make_unique<BuiltinZ3>(); }
 
+struct Z3Session::Impl {
+  Z3Context context;
+  std::string prefix;
+  std::string logic;
+  bool started = false;
+};
+
+Z3Session::Z3Session(std::string prefix) : impl_(std::make_unique<Impl>()) {
+  impl_->logic = LogicOf(prefix);
+  impl_->prefix = std::move(prefix);
+}
+
+Z3Session::~Z3Session() = default;
+
+SolverRun Z3Session::Run(const std::string& commands, double timeout) {
+  SolverRun run;
+  auto start = std::chrono::steady_clock::now();
+  std::lock_guard<std::mutex> lock(RunMutex());
+  // The solver is made on the first evaluation, from the global parameters of that moment.
+  LogicTactic logic_tactic(impl_->logic, true);
+  Watchdog watchdog(impl_->context.get(), timeout);
+  const std::string text = impl_->started ? commands : impl_->prefix + commands;
+  impl_->started = true;
+  Z3_string output = Z3_eval_smtlib2_string(impl_->context.get(), text.c_str());
+  run.output = output ? output : "";
+  if (watchdog.Stop()) run.end = SolverRun::End::kTimedOut;
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
 }  // namespace autonav::smt
