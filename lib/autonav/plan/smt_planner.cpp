@@ -869,8 +869,8 @@ PlanResult SmtPlanner::Solve(const Query& query) {
       }
       // Doubling, but by a quarter from 64 moves on: the formula grows with M times the
       // obstacles each segment can reach, and a long path's overshoot costs the most. Above an
-      // unsat hint by 1, 2, 4, ... moves: the hint's path is nearly a plan.
-      if (from_hint && m < 64) {
+      // unsat hint by 1, 2, 4, ... moves at any M: the hint's path is nearly a plan.
+      if (from_hint) {
         m += up;
         up *= 2;
       } else {
