@@ -213,8 +213,12 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
       MatchBranchAndBound(s.grid, *stacks_.at(submap), n.points, initial, min_score, window);
   if (match) {
     Refinement fine = RefineScanPose(s.grid, n.points, match->pose, match->pose, options_.refine);
-    if (!WithinDrift(node, submap,
-                     core::Compose(s_global, core::Between(s.local_pose, fine.pose)))) {
+    // The dense pass's own window (dense_search) already bounds how far its matches may move a
+    // node, far below the metres an aliased room is off; the gate there only refused true
+    // closures of a map bent by more than drift_t between places already tied (options_).
+    const bool gated = needs_verification || options_.drift_dense != 0;
+    if (gated && !WithinDrift(node, submap,
+                              core::Compose(s_global, core::Between(s.local_pose, fine.pose)))) {
       ++counts_.gated;
       counts_.search_seconds += SecondsSince(start);
       return;

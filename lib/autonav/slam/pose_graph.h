@@ -75,6 +75,12 @@ struct PoseGraphOptions {
   // wrong. drift_per_metre = 0 turns it off.
   double drift_translation = 0.3, drift_per_metre = 0.05;        // m, m/m
   double drift_rotation = 0.1, drift_rotation_per_metre = 0.01;  // rad, rad/m
+  // The gate on the dense pass too (1), or on the online search only (0). Measured 2026-12-17:
+  // on an ACES log with fresh odometry noise (seed 2) the dense pass's gate refused 29 true
+  // closures (of 53 it refused) between the start and its later visits, in a map bent by up to
+  // 0.9 m; without it 0.331 -> 0.274 m, the other ACES and Intel logs and environment-2 within
+  // 0.004 m.
+  int drift_dense = 0;
 };
 
 struct PoseGraphNode {

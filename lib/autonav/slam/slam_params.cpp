@@ -150,6 +150,8 @@ const std::vector<IntParam>& IntParams() {
        [](SlamOptions* o) { return &o->global.verify_window; }, 0, 100000},
       {"anisotropic_loops", "loop closures weighted by their match's shape (0: fixed sigmas)",
        [](SlamOptions* o) { return &o->global.anisotropic_loops; }, 0, 1},
+      {"drift_dense", "loop-closure drift gate on the dense pass too (0: the online search only)",
+       [](SlamOptions* o) { return &o->global.drift_dense; }, 0, 1},
       {"dense_pass", "rounds of the dense loop-closure pass at the end (0: none)",
        [](SlamOptions* o) { return &o->dense_pass; }, 0, 10},
       {"refine_rounds", "rounds of the final scan-to-map refinement (0: none)",
