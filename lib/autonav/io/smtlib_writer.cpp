@@ -69,26 +69,12 @@ std::string QuotedSymbolText(const std::string& s) {
   return r;
 }
 
-void WriteComment(std::ostream& out, const std::string& line) {
-  out << (line.empty() ? ";" : "; " + line) << "\n";
-}
-
 void WriteSection(std::ostream& out, const smt::Section& s) {
-  out << "\n";
-  WriteComment(out, "---- " + s.title + " ----");
-  for (const std::string& line : s.comment) WriteComment(out, line);
+  out << "\n" << SmtLibComment("---- " + s.title + " ----") << "\n";
+  for (const std::string& line : s.comment) out << SmtLibComment(line) << "\n";
   for (const std::string& d : s.declarations) out << "(declare-const " << d << " Real)\n";
-  for (const std::string& d : s.bool_declarations) out << "(declare-const " << d << " Bool)\n";
-  std::string text;
-  for (const smt::Assertion& a : s.assertions) {
-    text.clear();
-    AppendTerm(a.term, &text);
-    if (a.name.empty()) {
-      out << "(assert " << text << ")\n";
-    } else {
-      out << "(assert (! " << text << " :named " << a.name << "))\n";
-    }
-  }
+  for (const std::string& d : s.bool_declarations) out << SmtLibDeclareBool(d) << "\n";
+  for (const smt::Assertion& a : s.assertions) out << SmtLibAssert(a.term, a.name) << "\n";
 }
 
 }  // namespace
@@ -111,20 +97,39 @@ std::string SmtLibTerm(const smt::Term& term) {
   return text;
 }
 
-void WriteSmtLib(std::ostream& out, const smt::Formula& f) {
+std::string SmtLibComment(const std::string& line) { return line.empty() ? ";" : "; " + line; }
+
+std::string SmtLibDeclareBool(const std::string& name) {
+  return "(declare-const " + name + " Bool)";
+}
+
+std::string SmtLibAssert(const smt::Term& term, const std::string& name) {
+  const std::string text = SmtLibTerm(term);
+  return name.empty() ? "(assert " + text + ")" : "(assert (! " + text + " :named " + name + "))";
+}
+
+void WriteSmtLibAssertions(std::ostream& out, const smt::Formula& f) {
   out << "(set-option :produce-models true)\n";
   out << "(set-info :smt-lib-version 2.6)\n";
   out << "(set-logic " << f.logic << ")\n";
   out << "(set-info :source |" << QuotedSymbolText(f.source) << "|)\n";
   out << "(set-info :status unknown)\n";
   if (!f.header.empty()) out << f.header << "\n";
-  for (const std::string& line : f.comments) WriteComment(out, line);
+  for (const std::string& line : f.comments) out << SmtLibComment(line) << "\n";
   for (const smt::Section& s : f.sections) WriteSection(out, s);
   if (!f.minimize.empty()) out << "\n";
   for (const smt::Term& t : f.minimize) out << "(minimize " << SmtLibTerm(t) << ")\n";
-  out << "\n(check-sat)\n(get-value (";
-  for (size_t i = 0; i < f.get_values.size(); ++i) out << (i ? " " : "") << f.get_values[i];
-  out << "))\n(exit)\n";
+}
+
+std::string SmtLibGetValue(const smt::Formula& f) {
+  std::string text = "(get-value (";
+  for (size_t i = 0; i < f.get_values.size(); ++i) text += (i ? " " : "") + f.get_values[i];
+  return text + "))";
+}
+
+void WriteSmtLib(std::ostream& out, const smt::Formula& f) {
+  WriteSmtLibAssertions(out, f);
+  out << "\n(check-sat)\n" << SmtLibGetValue(f) << "\n(exit)\n";
 }
 
 }  // namespace autonav::io

@@ -15,6 +15,18 @@ namespace autonav::io {
 // declarations and named assertions, then check-sat, get-value and exit. Byte-deterministic.
 void WriteSmtLib(std::ostream& out, const smt::Formula& formula);
 
+// The same script up to its last assertion (and minimize commands), without check-sat,
+// get-value and exit: what an incremental session reads before it asks anything.
+void WriteSmtLibAssertions(std::ostream& out, const smt::Formula& formula);
+// The formula's "(get-value (x_0 y_0 ...))" command.
+std::string SmtLibGetValue(const smt::Formula& formula);
+
+// Single commands, as WriteSmtLib prints them: "; line" (";" when empty), "(declare-const NAME
+// Bool)", "(assert TERM)" or, with a name, "(assert (! TERM :named NAME))".
+std::string SmtLibComment(const std::string& line);
+std::string SmtLibDeclareBool(const std::string& name);
+std::string SmtLibAssert(const smt::Term& term, const std::string& name = "");
+
 // A term in SMT-LIB syntax, e.g. "(and (= x_0 1.0) (= y_0 (- 2.5)))".
 std::string SmtLibTerm(const smt::Term& term);
 

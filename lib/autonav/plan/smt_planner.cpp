@@ -23,6 +23,7 @@
 #include "autonav/plan/path.h"
 #include "autonav/smt/encode.h"
 #include "autonav/smt/extract.h"
+#include "autonav/smt/path_sections.h"
 #include "autonav/smt/problem.h"
 #include "autonav/smt/solver.h"
 
@@ -359,28 +360,29 @@ smt::EncodeOptions SmtPlanner::EncodeOptionsFor(int steps, const Query& query) c
   return eo;
 }
 
+// "Way-point m is the goal": every model stays at the goal once it is reached (the Goal family),
+// so this is "at most m moves".
+smt::Term SmtPlanner::WithinSteps(int m) const {
+  return smt::And({smt::Eq(smt::X(m), smt::Num(session_goal_.x)),
+                   smt::Eq(smt::Y(m), smt::Num(session_goal_.y))});
+}
+
 void SmtPlanner::StartSession(int steps, const Query& query) {
-  std::vector<int> all(obstacles_.rects.size());
-  for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
   smt::EncodeResult encoded = smt::Encode(EncodeOptionsFor(steps, query), obstacles_, source_);
-  std::ostringstream text;
-  io::WriteSmtLib(text, encoded.formula);
-  session_text_ = text.str();
-  const size_t check = session_text_.find("\n(check-sat)");
-  if (check == std::string::npos) return;
-  // Every model ends at the goal and stays there once it is reached (the Goal family), so
-  // "at most m moves" is "way-point m is the goal".
-  std::string prefix = session_text_.substr(0, check + 1);
-  for (int m = 1; m < steps; ++m) {
-    const std::string t = std::to_string(m);
-    prefix += "(declare-const within_" + t + " Bool)\n(assert (=> within_" + t + " (and (= x_" + t +
-              " " + io::SmtLibReal(query.goal.x) + ") (= y_" + t + " " +
-              io::SmtLibReal(query.goal.y) + "))))\n";
-  }
-  session_ = std::make_unique<smt::Z3Session>(std::move(prefix));
+  std::ostringstream head;
+  io::WriteSmtLibAssertions(head, encoded.formula);
+  session_head_ = head.str();
+  session_get_value_ = io::SmtLibGetValue(encoded.formula);
   session_steps_ = steps;
   session_goal_ = query.goal;
   session_counts_ = encoded.counts;
+  std::string prefix = session_head_ + "\n";
+  for (int m = 1; m < steps; ++m) {
+    const std::string within = "within_" + std::to_string(m);
+    prefix += io::SmtLibDeclareBool(within) + "\n" +
+              io::SmtLibAssert(smt::Implies(smt::Var(within), WithinSteps(m))) + "\n";
+  }
+  session_ = std::make_unique<smt::Z3Session>(std::move(prefix));
   report_.incremental_steps = steps;
 }
 
@@ -388,31 +390,27 @@ SmtPlanner::Attempt SmtPlanner::SessionTry(int steps) {
   Attempt a;
   a.steps = steps;
   a.stem = Stem(steps, 0);
-  for (size_t k = 0; k < obstacles_.rects.size(); ++k) a.ids.push_back(static_cast<int>(k));
-  // The file a reader replays: the session's formula with this query's assumption asserted.
-  const size_t check = session_text_.find("\n(check-sat)") + 1;
-  const size_t values_end = session_text_.find('\n', session_text_.find("(get-value", check));
-  const std::string get_value =
-      session_text_.substr(check, values_end - check).substr(std::string("(check-sat)\n").size());
-  const std::string t = std::to_string(steps);
-  const std::string goal = "(and (= x_" + t + " " + io::SmtLibReal(session_goal_.x) + ") (= y_" +
-                           t + " " + io::SmtLibReal(session_goal_.y) + "))";
-  a.text = session_text_;
+  a.ids = AllObstacleIds();
+  // The file a reader replays (and Explain's core query reads): the session's formula with this
+  // query's assumption asserted.
+  const std::string within = "within_" + std::to_string(steps);
+  a.text = session_head_;
   if (steps < session_steps_)
-    a.text.insert(check, "; incremental: asked of the " + std::to_string(session_steps_) +
-                             "-move formula as (check-sat-assuming (within_" + t + "))\n" +
-                             "(assert (! " + goal + " :named within_" + t + "))\n");
+    a.text += io::SmtLibComment("incremental: asked of the " + std::to_string(session_steps_) +
+                                "-move formula as (check-sat-assuming (" + within + "))") +
+              "\n" + io::SmtLibAssert(WithinSteps(steps), within) + "\n";
+  a.text += "\n(check-sat)\n" + session_get_value_ + "\n(exit)\n";
   std::string path = "-";
   if (!options_.keep_formulas.empty()) {
     path = options_.keep_formulas + "/" + a.stem + ".smt2";
     WriteText(path, a.text);
   }
   smt::SolverRun run = session_->Run(
-      steps < session_steps_ ? "(check-sat-assuming (within_" + t + "))\n" : "(check-sat)\n",
+      steps < session_steps_ ? "(check-sat-assuming (" + within + "))\n" : "(check-sat)\n",
       options_.timeout);
   // The values only after a sat answer (z3 prints an error for get-value after unsat).
   if (run.end == smt::SolverRun::End::kExited && run.output.rfind("sat\n", 0) == 0) {
-    smt::SolverRun values = session_->Run(get_value + "\n", 0);
+    smt::SolverRun values = session_->Run(session_get_value_ + "\n", 0);
     run.output += values.output;
     run.seconds += values.seconds;
   }
@@ -421,6 +419,12 @@ SmtPlanner::Attempt SmtPlanner::SessionTry(int steps) {
   if (run.end == smt::SolverRun::End::kTimedOut) session_.reset();
   Record(solved, session_counts_, path, &a);
   return a;
+}
+
+std::vector<int> SmtPlanner::AllObstacleIds() const {
+  std::vector<int> all(obstacles_.rects.size());
+  for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  return all;
 }
 
 void SmtPlanner::Record(const smt::SolveResult& solved, const smt::FormulaCounts& counts,
@@ -537,8 +541,7 @@ SmtPlanner::Attempt SmtPlanner::Try(int steps, const Query& query, std::vector<c
     return SessionTry(steps);
   }
   if (!options_.lazy) {
-    std::vector<int> all(obstacles_.rects.size());
-    for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+    std::vector<int> all = AllObstacleIds();
     Attempt a = SolveSubset(steps, 0, query, all);
     report_.rounds = 1;
     report_.encoded = static_cast<int>(all.size());

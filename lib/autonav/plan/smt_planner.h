@@ -142,6 +142,8 @@ class SmtPlanner : public Planner {
   // z3 context with an assumption within_<m> (way-point m is the goal) for each smaller m.
   void StartSession(int steps, const Query& query);
   Attempt SessionTry(int steps);
+  smt::Term WithinSteps(int m) const;
+  std::vector<int> AllObstacleIds() const;
   // --objective length's convex refinements of the objective query's plan.
   Attempt Refine(Attempt best);
   Attempt Tighten(Attempt best);
@@ -170,7 +172,8 @@ class SmtPlanner : public Planner {
   std::unique_ptr<smt::Z3Session> session_;  // SmtPlanOptions::incremental
   int session_steps_ = 0;
   core::Vec2 session_goal_;
-  std::string session_text_;  // the session's formula as a file (check-sat and get-value)
+  std::string session_head_;       // the session's formula up to its last assertion
+  std::string session_get_value_;  // and its get-value command
   smt::FormulaCounts session_counts_;
   SmtReport report_;
 };

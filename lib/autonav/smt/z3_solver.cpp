@@ -19,6 +19,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -32,7 +33,7 @@
 namespace autonav::smt {
 namespace {
 
-// Owns one Z3 context; a fresh one per run, so no state leaks from one formula to the next.
+// Owns one Z3 context.
 class Z3Context {
  public:
   Z3Context() {
@@ -198,26 +199,40 @@ std::string Optimize(Z3_context c, const std::string& text) {
   return out;
 }
 
+// One evaluation on `*context` under the process-wide lock, with the global parameters of
+// `logic` in force (the context is made here on first use, so that its solver is made under
+// them too) and the timeout's watchdog: what BuiltinZ3 and Z3Session share.
+template <typename Eval>
+SolverRun RunLocked(std::unique_ptr<Z3Context>* context, const std::string& logic, bool simplex,
+                    double timeout, Eval eval) {
+  SolverRun run;
+  auto start = std::chrono::steady_clock::now();
+  std::lock_guard<std::mutex> lock(RunMutex());
+  LogicTactic logic_tactic(logic, simplex);
+  if (!*context) *context = std::make_unique<Z3Context>();
+  Watchdog watchdog((*context)->get(), timeout);
+  run.output = eval((*context)->get());
+  if (watchdog.Stop()) run.end = SolverRun::End::kTimedOut;
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+std::string Evaluate(Z3_context c, const std::string& text) {
+  Z3_string output = Z3_eval_smtlib2_string(c, text.c_str());
+  return output ? output : "";
+}
+
 class BuiltinZ3 : public Solver {
  public:
   std::string name() const override { return "z3"; }
 
   SolverRun Run(const std::string& /*path*/, const std::string& text, double timeout) override {
-    SolverRun run;
-    auto start = std::chrono::steady_clock::now();
-    std::lock_guard<std::mutex> lock(RunMutex());
-    LogicTactic logic_tactic(LogicOf(text), !HasObjective(text));
-    Z3Context context;
-    Watchdog watchdog(context.get(), timeout);
-    if (HasObjective(text)) {
-      run.output = Optimize(context.get(), text);
-    } else {
-      Z3_string output = Z3_eval_smtlib2_string(context.get(), text.c_str());
-      run.output = output ? output : "";
-    }
-    if (watchdog.Stop()) run.end = SolverRun::End::kTimedOut;
-    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return run;
+    // A fresh context per run, so no state leaks from one formula to the next.
+    std::unique_ptr<Z3Context> context;
+    const bool objective = HasObjective(text);
+    return RunLocked(&context, LogicOf(text), !objective, timeout, [&](Z3_context c) {
+      return objective ? Optimize(c, text) : Evaluate(c, text);
+    });
   }
 };
 
@@ -226,10 +241,9 @@ class BuiltinZ3 : public Solver {
 std::unique_ptr<Solver> MakeBuiltinZ3() { return std::make_unique<BuiltinZ3>(); }
 
 struct Z3Session::Impl {
-  Z3Context context;
+  std::unique_ptr<Z3Context> context;  // made by the first Run
   std::string prefix;
   std::string logic;
-  bool started = false;
 };
 
 Z3Session::Z3Session(std::string prefix) : impl_(std::make_unique<Impl>()) {
@@ -240,19 +254,10 @@ Z3Session::Z3Session(std::string prefix) : impl_(std::make_unique<Impl>()) {
 Z3Session::~Z3Session() = default;
 
 SolverRun Z3Session::Run(const std::string& commands, double timeout) {
-  SolverRun run;
-  auto start = std::chrono::steady_clock::now();
-  std::lock_guard<std::mutex> lock(RunMutex());
-  // The solver is made on the first evaluation, from the global parameters of that moment.
-  LogicTactic logic_tactic(impl_->logic, true);
-  Watchdog watchdog(impl_->context.get(), timeout);
-  const std::string text = impl_->started ? commands : impl_->prefix + commands;
-  impl_->started = true;
-  Z3_string output = Z3_eval_smtlib2_string(impl_->context.get(), text.c_str());
-  run.output = output ? output : "";
-  if (watchdog.Stop()) run.end = SolverRun::End::kTimedOut;
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return run;
+  const bool first = !impl_->context;
+  return RunLocked(&impl_->context, impl_->logic, true, timeout, [&](Z3_context c) {
+    return Evaluate(c, first ? impl_->prefix + commands : commands);
+  });
 }
 
 }  // namespace autonav::smt
