@@ -37,6 +37,8 @@ struct LocalSlamOptions {
   double max_linear_window = 1.5;
   double max_angular_window = 0.8;
   RefineOptions refine{1, 1, 1, 30};
+  int surface = 1;  // then polished against the submap's echoes as points (SurfaceModel)
+  SurfaceRefineOptions surface_refine;
   MotionFilterOptions motion_filter;
   int min_match_points = 10;  // fewer echoes than this: trust odometry
 };

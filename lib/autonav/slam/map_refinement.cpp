@@ -16,13 +16,31 @@ void RefineAgainstMap(const std::vector<RangeData>& scans, const std::vector<cor
   map.miss_probability = options.miss_probability;
   map.miss_margin = options.miss_margin;
   for (int round = 0; round < options.rounds; ++round) {
-    ProbabilityGrid grid = BuildProbabilityGrid(scans, *poses, map);
+    ProbabilityGrid grid(options.resolution, core::Vec2{}, 1);
+    SurfaceModel surface;
+    std::vector<std::vector<core::Vec2>> placed;
+    if (options.surface != 0) {
+      for (int k = 0; k < n; ++k) {
+        placed.push_back(Transform(scans[k].returns, (*poses)[k]));
+        surface.Add(placed.back(), (*poses)[k].Apply(scans[k].origin));
+      }
+    } else {
+      grid = BuildProbabilityGrid(scans, *poses, map);
+    }
     // Variable 0 is the fixed map frame; node k is variable k + 1.
     std::vector<core::Pose2> variables{core::Pose2{}};
     std::vector<PoseEdge> edges;
     for (int k = 0; k < n; ++k) {
       const core::Pose2& p = (*poses)[k];
-      Refinement fine = RefineScanPose(grid, scans[k].returns, p, p, options.refine);
+      Refinement fine;
+      if (options.surface != 0) {
+        const core::Vec2 sensor = p.Apply(scans[k].origin);
+        surface.Remove(placed[k], sensor);
+        fine = RefineToSurface(surface, scans[k].returns, p, p, options.surface_refine);
+        surface.Add(placed[k], sensor);
+      } else {
+        fine = RefineScanPose(grid, scans[k].returns, p, p, options.refine);
+      }
       variables.push_back(p);
       edges.push_back({0, k + 1, fine.pose, options.prior_sigma_translation,
                        options.prior_sigma_rotation, true, std::nullopt});

@@ -6,6 +6,7 @@
 #include "autonav/core/pose2.h"
 #include "autonav/slam/range_data.h"
 #include "autonav/slam/scan_refiner.h"
+#include "autonav/slam/surface_model.h"
 
 namespace autonav::slam {
 
@@ -22,6 +23,10 @@ struct MapRefinementOptions {
   double miss_probability = 0.4;
   double miss_margin = 0;  // m: see RangeInserter (off: no net gain measured)
   RefineOptions refine{1, 1, 1, 30};
+  // Match against the echoes as points (SurfaceModel) instead of a grid: no half-cell bias. Each
+  // node is matched against every other node's echoes (its own are taken out first).
+  int surface = 1;
+  SurfaceRefineOptions surface_refine;
   double prior_sigma_translation = 0.03, prior_sigma_rotation = 0.01;
   double motion_sigma_translation = 0.02, motion_sigma_rotation = 0.01;
 };

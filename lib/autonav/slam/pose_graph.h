@@ -13,6 +13,7 @@
 #include "autonav/slam/pose_graph_optimizer.h"
 #include "autonav/slam/scan_refiner.h"
 #include "autonav/slam/submaps.h"
+#include "autonav/slam/surface_model.h"
 
 namespace autonav::slam {
 
@@ -42,7 +43,9 @@ struct PoseGraphOptions {
   double novelty_distance = 0.5;      // m
   double novelty_angle = 0.35;        // rad (20°)
   RefineOptions refine{1, 1, 1, 30};  // sub-cell refinement of a loop-closure match
-  int optimize_every = 30;            // nodes between optimisations
+  int surface = 1;  // then polished against the submap's echoes as points (SurfaceModel)
+  SurfaceRefineOptions surface_refine;
+  int optimize_every = 30;  // nodes between optimisations
   // The dense pass at the end: once the graph is consistent, every node is matched against every
   // nearby finished submap in a small window, which needs a lower score to be safe and averages
   // out the error of single matches.

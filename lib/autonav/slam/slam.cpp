@@ -8,9 +8,20 @@
 namespace autonav::slam {
 using core::SecondsSince;
 
+namespace {
+
+SlamOptions SharedSurfaceOptions(SlamOptions options) {
+  options.local.surface_refine = options.surface;
+  options.global.surface_refine = options.surface;
+  options.refinement.surface_refine = options.surface;
+  return options;
+}
+
+}  // namespace
+
 Slam::Slam(const SlamOptions& options)
-    : options_(options), local_(std::make_unique<LocalSlam>(options.local)) {
-  graph_ = std::make_unique<PoseGraph>(options.global, local_->submaps());
+    : options_(SharedSurfaceOptions(options)), local_(std::make_unique<LocalSlam>(options_.local)) {
+  graph_ = std::make_unique<PoseGraph>(options_.global, local_->submaps());
 }
 
 void Slam::AddScan(const core::LaserScan& scan) {

@@ -29,6 +29,8 @@ struct SlamOptions {
   int dense_pass = 2;  // rounds of the dense pass of PoseGraphOptions::dense_search at the end
   MapRefinementOptions refinement;
   MapOptions map;
+  // The point-to-line matcher's values, for every stage that uses it (local, loop, refinement).
+  SurfaceRefineOptions surface;
 };
 
 // The whole SLAM run: local SLAM per scan, global SLAM per inserted node, a final optimisation,

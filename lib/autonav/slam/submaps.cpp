@@ -17,6 +17,7 @@ std::vector<int> ActiveSubmaps::Insert(const RangeData& data) {
   std::vector<int> inserted = active_;
   for (int id : active_) {
     inserter_.Insert(data, &all_[id]->grid);
+    all_[id]->surface.Add(data.returns, data.origin);
     ++all_[id]->scans;
   }
   if (all_[active_.front()]->scans >= 2 * scans_per_submap_) {

@@ -7,6 +7,7 @@
 #include "autonav/core/pose2.h"
 #include "autonav/slam/probability_grid.h"
 #include "autonav/slam/range_inserter.h"
+#include "autonav/slam/surface_model.h"
 
 namespace autonav::slam {
 
@@ -17,6 +18,7 @@ struct Submap {
   int id = 0;
   core::Pose2 local_pose;
   ProbabilityGrid grid;
+  SurfaceModel surface;  // the same echoes as points, for sub-cell matching
   int scans = 0;
   bool finished = false;
 
