@@ -103,15 +103,24 @@ encodes() {
 }
 plan_stage() {
   # A robot that stopped near a wall may start inside the full inflation. Then it first squeezes
-  # out along an A* path planned with the robot's radius plus 2 cm, up to the first vertex with
-  # the full clearance, and the SMT plan starts there.
+  # out along an A* path, up to the first vertex with the full clearance, and the SMT plan starts
+  # there. The A* path hugs obstacles at exactly its inflation, so it takes the largest one the
+  # start is free at, down to the robot's radius plus 2 cm: what is left over is margin for the
+  # map's own error (a few cm), which 2 cm alone does not always cover.
   local smt_start=$here escape_inflate
   escape_inflate=$(python3 -c "print(min($inflate, 0.22))")
   : >"$out/escape.csv"
   if ! encodes "$here" "$inflate"; then
     grep -q 'start .* lies inside obstacle' "$out/encode.err" || { cat "$out/encode.err" >&2; return 1; }
-    an-plan "$out/map.yaml" --start "$here" --goal "$goal" --inflate "$escape_inflate" \
-      --algo astar -o "$out/escape-astar.csv" -q
+    local e
+    rm -f "$out/escape-astar.csv"
+    for e in $(python3 -c "print(*[round($inflate - 0.02 * k, 3) for k in range(1, 50) if $inflate - 0.02 * k > $escape_inflate + 1e-9])") "$escape_inflate"; do
+      if an-plan "$out/map.yaml" --start "$here" --goal "$goal" --inflate "$e" \
+        --algo astar -o "$out/escape-astar.csv" -q 2>/dev/null; then
+        escape_inflate=$e && break
+      fi
+    done
+    [ -s "$out/escape-astar.csv" ] || { echo "autonomy: error: no escape path from $here" >&2; return 1; }
     smt_start=""
     echo "i,x,y" >"$out/escape.csv"
     while IFS=, read -r i x y; do
