@@ -106,7 +106,9 @@ plan_stage() {
   # out along an A* path, up to the first vertex with the full clearance, and the SMT plan starts
   # there. The A* path hugs obstacles at exactly its inflation, so it takes the largest one the
   # start is free at, down to the robot's radius plus 2 cm: what is left over is margin for the
-  # map's own error (a few cm), which 2 cm alone does not always cover.
+  # map's own error (a few cm), which 2 cm alone does not always cover. A robot that stopped
+  # closer than that to a wall (it stands there, so the map shows it free at its own radius)
+  # leaves at 1 cm, then at no margin.
   local smt_start=$here escape_inflate
   escape_inflate=$(python3 -c "print(min($inflate, 0.22))")
   : >"$out/escape.csv"
@@ -114,7 +116,7 @@ plan_stage() {
     grep -q 'start .* lies inside obstacle' "$out/encode.err" || { cat "$out/encode.err" >&2; return 1; }
     local e
     rm -f "$out/escape-astar.csv"
-    for e in $(python3 -c "print(*[round($inflate - 0.02 * k, 3) for k in range(1, 50) if $inflate - 0.02 * k > $escape_inflate + 1e-9])") "$escape_inflate"; do
+    for e in $(python3 -c "e = $escape_inflate; print(*[round($inflate - 0.02 * k, 3) for k in range(1, 50) if $inflate - 0.02 * k > e + 1e-9], e, *[v for v in (0.21, 0.2) if v < e])"); do
       if an-plan "$out/map.yaml" --start "$here" --goal "$goal" --inflate "$e" \
         --algo astar -o "$out/escape-astar.csv" -q 2>/dev/null; then
         escape_inflate=$e && break
