@@ -2,7 +2,6 @@
 #include "autonav/slam/surface_model.h"
 
 #include <Eigen/Dense>
-#include <algorithm>
 #include <cmath>
 
 namespace autonav::slam {
@@ -115,15 +114,6 @@ Refinement RefineToSurface(const SurfaceModel& model, const std::vector<core::Ve
   const double wt = 1 / (options.prior_sigma_translation * options.prior_sigma_translation);
   const double wr = 1 / (options.prior_sigma_rotation * options.prior_sigma_rotation);
   Eigen::Matrix3d match = Eigen::Matrix3d::Zero();
-  struct Line {
-    core::Vec2 mean, normal;
-    bool valid = false;
-  };
-  std::vector<Line> lines(points.size());
-  double reach = 0;  // the farthest point: how far a turn moves points
-  for (const core::Vec2& p : points) reach = std::max(reach, core::Norm(p));
-  constexpr double kReassociate = 0.003;  // m
-  Eigen::Vector3d associated = x;
   for (int it = 0; it < options.max_iterations; ++it) {
     result.iterations = it + 1;
     const double c = std::cos(x[2]), s = std::sin(x[2]);
@@ -131,23 +121,12 @@ Refinement RefineToSurface(const SurfaceModel& model, const std::vector<core::Ve
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     double cost = 0;
     int used = 0;
-    // Lines are looked up again only when the pose has moved points by more than a few mm since
-    // they were found (the lookups are most of the cost; late iterations move micrometres).
-    const bool associate =
-        it == 0 || (x.head<2>() - associated.head<2>()).norm() +
-                           reach * std::abs(core::NormalizeAngle(x[2] - associated[2])) >
-                       kReassociate;
-    if (associate) associated = x;
-    for (size_t k = 0; k < points.size(); ++k) {
-      const core::Vec2& p = points[k];
+    for (const core::Vec2& p : points) {
       const core::Vec2 q{x[0] + c * p.x - s * p.y, x[1] + s * p.x + c * p.y};
-      Line& line = lines[k];
-      if (associate)
-        line.valid =
-            model.LocalLine(q, UnitTowards(q, {x[0], x[1]}), options.radius, options.min_points,
-                            options.max_flatness, &line.mean, &line.normal);
-      if (!line.valid) continue;
-      const core::Vec2 &mean = line.mean, &normal = line.normal;
+      core::Vec2 mean, normal;
+      if (!model.LocalLine(q, UnitTowards(q, {x[0], x[1]}), options.radius, options.min_points,
+                           options.max_flatness, &mean, &normal))
+        continue;
       const double d = core::Dot(normal, q - mean);
       if (std::abs(d) > options.radius) continue;
       const double huber = std::abs(d) <= options.huber ? 1 : options.huber / std::abs(d);
@@ -167,8 +146,7 @@ Refinement RefineToSurface(const SurfaceModel& model, const std::vector<core::Ve
     result.cost = cost + wt * (ex * ex + ey * ey) + wr * er * er;
     const Eigen::Vector3d step = h.ldlt().solve(-g);
     x += step;
-    // A tenth of a millimetre: far below what the points can tell apart.
-    if (step.head<2>().norm() < 1e-4 && std::abs(step[2]) < 1e-5) break;
+    if (step.head<2>().norm() < 1e-5 && std::abs(step[2]) < 1e-6) break;
   }
   result.pose = {x[0], x[1], core::NormalizeAngle(x[2])};
   for (int a = 0; a < 3; ++a)

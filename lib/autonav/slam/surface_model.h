@@ -20,7 +20,7 @@ class SurfaceModel {
  public:
   // `voxel`: points closer than this are merged (their mean kept); `cell`: the lookup cell, at
   // least the largest neighbourhood radius asked of LocalLine.
-  explicit SurfaceModel(double voxel = 0.01, double cell = 0.15);
+  explicit SurfaceModel(double voxel = 0.01, double cell = 0.1);
 
   // `points` seen from `sensor` (the same frame): each voxel remembers from which side it was seen.
   void Add(const std::vector<core::Vec2>& points, core::Vec2 sensor);
