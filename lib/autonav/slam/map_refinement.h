@@ -14,8 +14,9 @@ namespace autonav::slam {
 // nodes, fused with the local-SLAM motion between consecutive nodes. Submaps are rigid, so the
 // pose graph leaves the error that accumulated inside each submap; matching each scan against the
 // whole map, where many passes overlap, averages it out. Each round builds the map at the current
-// poses, refines every node against it (Levenberg–Marquardt on the bicubic grid), and solves for
-// poses that fit both the refined poses (as priors) and the local motion (as edges).
+// poses (the other nodes' echoes as points, or with `surface` = 0 a probability grid), refines
+// every node against it (point-to-line, or Levenberg–Marquardt on the bicubic grid), and solves
+// for poses that fit both the refined poses (as priors) and the local motion (as edges).
 struct MapRefinementOptions {
   int rounds = 3;
   double resolution = 0.05;

@@ -13,13 +13,13 @@ namespace autonav::slam {
 
 // Echoes kept as points (merged per small voxel), for matching finer than a grid cell. A
 // probability grid puts every echo at its cell's centre, so a grid match is off by up to half a
-// cell per wall, and the offsets of a submap's walls do not cancel: on exact simulated data that
-// is a few millimetres per match, all towards the submap, and many such matches shrink the map
+// cell per wall, and the offsets of a submap's walls do not cancel: on exact simulated data local
+// SLAM's per-scan error was 3.2 mm with the grid alone and is 0.23 mm with this polish
 // (docs/slam.md). Here a scan point is matched to the line through the model's points near it.
 class SurfaceModel {
  public:
-  // `voxel`: points closer than this are merged (their mean kept); `cell`: the lookup cell, at
-  // least the largest neighbourhood radius asked of LocalLine.
+  // `voxel`: points in one voxel of this side are merged (their mean kept); `cell`: the side of
+  // the lookup cells (a LocalLine query visits every cell its radius touches).
   explicit SurfaceModel(double voxel = 0.01, double cell = 0.1);
 
   // `points` seen from `sensor` (the same frame): each voxel remembers from which side it was seen.
