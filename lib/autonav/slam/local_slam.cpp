@@ -28,11 +28,8 @@ core::Pose2 LocalSlam::Match(const core::Pose2& prediction, const core::Pose2& m
   ScanMatch coarse = MatchCorrelative(grid, points, prediction, csm);
   // As Cartographer: start from the correlative match, pull towards the odometry prediction.
   Refinement fine = RefineScanPose(grid, points, coarse.pose, prediction, options_.refine);
-  if (options_.surface != 0) {
-    Refinement polished = RefineToSurface(submaps_.matching()->surface, points, fine.pose,
-                                          fine.pose, options_.surface_refine);
-    if (polished.iterations > 0) fine = polished;
-  }
+  if (options_.surface != 0)
+    PolishGridMatch(submaps_.matching()->surface, points, options_.surface_refine, &fine);
   result->score = coarse.score;
   result->matched = true;
   return fine.pose;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/slam/map_refinement.h"
 
+#include <optional>
+
 #include "autonav/slam/map_builder.h"
 #include "autonav/slam/pose_graph_optimizer.h"
 
@@ -16,9 +18,10 @@ void RefineAgainstMap(const std::vector<RangeData>& scans, const std::vector<cor
   map.miss_probability = options.miss_probability;
   map.miss_margin = options.miss_margin;
   for (int round = 0; round < options.rounds; ++round) {
-    ProbabilityGrid grid(options.resolution, core::Vec2{}, 1);
+    // The map at the current poses: every node's echoes as points, or a probability grid.
     SurfaceModel surface;
     std::vector<std::vector<core::Vec2>> placed;
+    std::optional<ProbabilityGrid> grid;
     if (options.surface != 0) {
       for (int k = 0; k < n; ++k) {
         placed.push_back(Transform(scans[k].returns, (*poses)[k]));
@@ -39,7 +42,7 @@ void RefineAgainstMap(const std::vector<RangeData>& scans, const std::vector<cor
         fine = RefineToSurface(surface, scans[k].returns, p, p, options.surface_refine);
         surface.Add(placed[k], sensor);
       } else {
-        fine = RefineScanPose(grid, scans[k].returns, p, p, options.refine);
+        fine = RefineScanPose(*grid, scans[k].returns, p, p, options.refine);
       }
       variables.push_back(p);
       edges.push_back({0, k + 1, fine.pose, options.prior_sigma_translation,

@@ -213,11 +213,7 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
       MatchBranchAndBound(s.grid, *stacks_.at(submap), n.points, initial, min_score, window);
   if (match) {
     Refinement fine = RefineScanPose(s.grid, n.points, match->pose, match->pose, options_.refine);
-    if (options_.surface != 0) {
-      Refinement polished =
-          RefineToSurface(s.surface, n.points, fine.pose, fine.pose, options_.surface_refine);
-      if (polished.iterations > 0) fine = polished;
-    }
+    if (options_.surface != 0) PolishGridMatch(s.surface, n.points, options_.surface_refine, &fine);
     // The dense pass's own window (dense_search) already bounds how far its matches may move a
     // node, far below the metres an aliased room is off; the gate there only refused true
     // closures of a map bent by more than drift_t between places already tied (options_).

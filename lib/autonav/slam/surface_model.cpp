@@ -154,4 +154,10 @@ Refinement RefineToSurface(const SurfaceModel& model, const std::vector<core::Ve
   return result;
 }
 
+void PolishGridMatch(const SurfaceModel& model, const std::vector<core::Vec2>& points,
+                     const SurfaceRefineOptions& options, Refinement* grid_match) {
+  Refinement polished = RefineToSurface(model, points, grid_match->pose, grid_match->pose, options);
+  if (polished.iterations > 0) *grid_match = polished;
+}
+
 }  // namespace autonav::slam

@@ -74,4 +74,9 @@ Refinement RefineToSurface(const SurfaceModel& model, const std::vector<core::Ve
                            const core::Pose2& initial, const core::Pose2& target,
                            const SurfaceRefineOptions& options);
 
+// A grid match polished against the model (prior on the grid's pose); left as it is when the
+// model has too few lines for the points.
+void PolishGridMatch(const SurfaceModel& model, const std::vector<core::Vec2>& points,
+                     const SurfaceRefineOptions& options, Refinement* grid_match);
+
 }  // namespace autonav::slam
