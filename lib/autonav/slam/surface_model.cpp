@@ -2,6 +2,7 @@
 #include "autonav/slam/surface_model.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace autonav::slam {
@@ -30,41 +31,39 @@ std::vector<SurfaceModel::Voxel>* SurfaceModel::CellOf(core::Vec2 p, bool create
   return it == cells_.end() ? nullptr : &it->second;
 }
 
+std::vector<SurfaceModel::Voxel>::iterator SurfaceModel::VoxelOf(core::Vec2 p,
+                                                                 std::vector<Voxel>* cell) const {
+  const std::int64_t key = Key(Floor(p.x / voxel_), Floor(p.y / voxel_));
+  return std::find_if(cell->begin(), cell->end(), [&](const Voxel& v) { return v.key == key; });
+}
+
 void SurfaceModel::Add(const std::vector<core::Vec2>& points, core::Vec2 sensor) {
   for (const core::Vec2& p : points) {
     const core::Vec2 view = UnitTowards(p, sensor);
     std::vector<Voxel>* cell = CellOf(p, true);
-    const std::int64_t key = Key(Floor(p.x / voxel_), Floor(p.y / voxel_));
-    bool merged = false;
-    for (Voxel& v : *cell) {
-      if (v.key != key) continue;
-      v.sum_x += p.x, v.sum_y += p.y, ++v.count;
-      v.view_x += view.x, v.view_y += view.y;
-      merged = true;
-      break;
-    }
-    if (!merged) {
-      cell->push_back({key, p.x, p.y, view.x, view.y, 1});
+    auto v = VoxelOf(p, cell);
+    if (v == cell->end()) {
+      cell->push_back({Key(Floor(p.x / voxel_), Floor(p.y / voxel_)), p.x, p.y, view.x, view.y, 1});
       ++voxels_;
+      continue;
     }
+    v->sum_x += p.x, v->sum_y += p.y, ++v->count;
+    v->view_x += view.x, v->view_y += view.y;
   }
 }
 
 void SurfaceModel::Remove(const std::vector<core::Vec2>& points, core::Vec2 sensor) {
   for (const core::Vec2& p : points) {
-    const core::Vec2 view = UnitTowards(p, sensor);
     std::vector<Voxel>* cell = CellOf(p, false);
     if (cell == nullptr) continue;
-    const std::int64_t key = Key(Floor(p.x / voxel_), Floor(p.y / voxel_));
-    for (auto it = cell->begin(); it != cell->end(); ++it) {
-      if (it->key != key) continue;
-      it->sum_x -= p.x, it->sum_y -= p.y;
-      it->view_x -= view.x, it->view_y -= view.y;
-      if (--it->count == 0) {
-        cell->erase(it);
-        --voxels_;
-      }
-      break;
+    auto v = VoxelOf(p, cell);
+    if (v == cell->end()) continue;
+    const core::Vec2 view = UnitTowards(p, sensor);
+    v->sum_x -= p.x, v->sum_y -= p.y;
+    v->view_x -= view.x, v->view_y -= view.y;
+    if (--v->count == 0) {
+      cell->erase(v);
+      --voxels_;
     }
   }
 }

@@ -47,6 +47,8 @@ class SurfaceModel {
   };
   std::int64_t Key(long i, long j) const;
   std::vector<Voxel>* CellOf(core::Vec2 p, bool create);
+  // The voxel of p in its cell, or cell->end().
+  std::vector<Voxel>::iterator VoxelOf(core::Vec2 p, std::vector<Voxel>* cell) const;
 
   double voxel_, cell_;
   long voxels_ = 0;
