@@ -97,6 +97,25 @@ TEST(ProbabilityGrid, GrowsWithoutMovingCells) {
   EXPECT_TRUE(grid.InBounds(i, j));
 }
 
+TEST(ProbabilityGrid, PointsOnKnownCellsKeepsWhatTheGridSawAtThePose) {
+  ProbabilityGrid grid(0.1, {0, 0}, 32);
+  int i, j;
+  for (double x : {1.05, 1.15, 1.25}) {
+    grid.CellOf({x, 0.55}, &i, &j);
+    grid.SetProbability(i, j, x < 1.2 ? 0.8f : 0.2f);  // seen occupied or seen free: both known
+  }
+  // Robot frame points; the pose turns them by 90 degrees and moves them to (1.15, 0.25).
+  const Pose2 pose{1.15, 0.25, std::numbers::pi / 2};
+  const std::vector<Vec2> points{{0.3, 0.1}, {0.3, 0}, {0.3, -0.1}, {0.3, -0.2}, {0.6, 0}};
+  const std::vector<Vec2> known = PointsOnKnownCells(grid, points, pose);
+  // (0.3, y) lands on (1.15 - y, 0.55): x = 1.05, 1.15, 1.25 are known, 1.35 is not; (0.6, 0)
+  // lands on (1.15, 0.85), unknown.
+  ASSERT_EQ(known.size(), 3u);
+  EXPECT_DOUBLE_EQ(known[0].y, 0.1);
+  EXPECT_DOUBLE_EQ(known[2].y, -0.1);
+  EXPECT_TRUE(PointsOnKnownCells(grid, points, Pose2{5, 5, 0}).empty());
+}
+
 TEST(TraceCells, VisitsEveryCrossedCellInOrder) {
   ProbabilityGrid grid(1.0, {0, 0}, 16);
   std::vector<std::pair<int, int>> cells;

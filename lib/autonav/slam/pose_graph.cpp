@@ -209,11 +209,16 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
   // The node's pose in the submap's grid (local SLAM frame of the submap).
   core::Pose2 initial = core::Compose(s.local_pose, core::Between(s_global, n.global));
   ++counts_.searches;
-  std::optional<ScanMatch> match =
-      MatchBranchAndBound(s.grid, *stacks_.at(submap), n.points, initial, min_score, window);
+  // The dense pass (no verification) starts close enough to know what the submap saw.
+  const bool clip = !needs_verification && options_.dense_known_only != 0;
+  const std::vector<core::Vec2> points =
+      clip ? PointsOnKnownCells(s.grid, n.points, initial) : n.points;
+  std::optional<ScanMatch> match;
+  if (static_cast<int>(points.size()) >= (clip ? options_.dense_min_points : 1))
+    match = MatchBranchAndBound(s.grid, *stacks_.at(submap), points, initial, min_score, window);
   if (match) {
-    Refinement fine = RefineScanPose(s.grid, n.points, match->pose, match->pose, options_.refine);
-    if (options_.surface != 0) PolishGridMatch(s.surface, n.points, options_.surface_refine, &fine);
+    Refinement fine = RefineScanPose(s.grid, points, match->pose, match->pose, options_.refine);
+    if (options_.surface != 0) PolishGridMatch(s.surface, points, options_.surface_refine, &fine);
     // The dense pass's own window (dense_search) already bounds how far its matches may move a
     // node, far below the metres an aliased room is off; the gate there only refused true
     // closures of a map bent by more than drift_t between places already tied (options_).

@@ -53,7 +53,16 @@ struct PoseGraphOptions {
   double dense_min_score = 0.5;
   double dense_max_distance = 5;  // m: from the node to the nearest node of the submap
   int dense_max_per_node = 6;     // the nearest submaps searched per node (0: all)
-  double outlier_threshold = 8;   // whitened error that marks a loop closure wrong
+  // The dense pass matches only the node's echoes that fall on cells the submap has seen, at the
+  // node's current estimate (PointsOnKnownCells); at least dense_min_points of them. Measured
+  // 2026-12-18: with every echo, a node at the edge of a submap was pulled towards it by a few
+  // millimetres, and thousands of such closures shrank maps by 0.4-1 % (exact environment-1
+  // data: ATE 0.021 m, similarity scale 1.0040; clipped: 0.0048 m, 1.0008; environment-2
+  // autonomy explorations 0.087-0.146 -> 0.013-0.016 m). The online search is not clipped: its
+  // estimate can be metres off, so which echoes the submap saw is not known there.
+  int dense_known_only = 1;
+  int dense_min_points = 20;
+  double outlier_threshold = 8;  // whitened error that marks a loop closure wrong
   // A loop closure joins the graph only once another closure of a nearby node (at most
   // verify_window nodes apart) to the same submap agrees with it: the two must imply the motion
   // between their nodes that local SLAM measured, within verify_translation (plus

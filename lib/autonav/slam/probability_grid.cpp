@@ -86,4 +86,16 @@ void ProbabilityGrid::KnownBounds(int* i0, int* j0, int* i1, int* j1) const {
   if (*i1 <= *i0) *i0 = *j0 = *i1 = *j1 = 0;
 }
 
+std::vector<core::Vec2> PointsOnKnownCells(const ProbabilityGrid& grid,
+                                           const std::vector<core::Vec2>& points,
+                                           const core::Pose2& pose) {
+  std::vector<core::Vec2> known;
+  for (const core::Vec2& p : points) {
+    int i, j;
+    grid.CellOf(pose.Apply(p), &i, &j);
+    if (grid.IsKnown(i, j)) known.push_back(p);
+  }
+  return known;
+}
+
 }  // namespace autonav::slam

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "autonav/core/geometry.h"
+#include "autonav/core/pose2.h"
 
 namespace autonav::slam {
 
@@ -91,5 +92,13 @@ class ProbabilityGrid {
   std::vector<uint16_t> cells_;
   std::vector<size_t> updated_;
 };
+
+// The points (robot frame) that fall on a known cell of `grid` when the robot is at `pose`. A scan
+// matched against a submap that saw only part of what the scan sees scores its other points as
+// free space, and sliding them onto the submap's walls raises the score: the match is pulled
+// towards the submap. Matching only these points leaves nothing to gain by sliding.
+std::vector<core::Vec2> PointsOnKnownCells(const ProbabilityGrid& grid,
+                                           const std::vector<core::Vec2>& points,
+                                           const core::Pose2& pose);
 
 }  // namespace autonav::slam
