@@ -44,6 +44,12 @@ autonav_unit_test(bench_test)
 add_test(NAME examples/autonomy-environment-1
          COMMAND bash -c "PATH='${CMAKE_BINARY_DIR}/bin':$PATH bash '${CMAKE_SOURCE_DIR}/examples/autonomy.sh' '${CMAKE_SOURCE_DIR}/maps/environment-1.yaml' --start 1,1,0 --goal 8.5,1.5 --seed 2 --out '${CMAKE_CURRENT_BINARY_DIR}/autonomy-environment-1' && test -s '${CMAKE_CURRENT_BINARY_DIR}/autonomy-environment-1/index.html'")
 
+# The SLAM accuracy floor on exact simulated data (see the script).
+add_test(NAME slam/environment-1-exact-accuracy
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slam_accuracy.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_SOURCE_DIR}/maps/environment-1.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/slam-accuracy 0.01)
+
 # The bad-input matrix (badinput/matrix.py, Python 3 stdlib): every tool x every malformed-input
 # class runs the real binary and asserts the exit status, the one-line message and that no output
 # is left behind. One test per tool, so that a failure names it; every-tool fails when a

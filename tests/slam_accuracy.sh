@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The SLAM accuracy floor on exact data: an environment-1 exploration with no noise at all, mapped
+# by an-slam, must stay within MAX_ATE of the truth. Before the dense pass matched only the echoes
+# on cells a submap had seen it was 0.021 m (maps 0.4 % small); since, 0.0048 m.
+# Usage: slam_accuracy.sh BIN_DIR WORLD_YAML WORK_DIR MAX_ATE
+set -euo pipefail
+bin=$1 world=$2 work=$3 max_ate=$4
+mkdir -p "$work"
+"$bin/an-sim" explore "$world" --start 1,1,0 --no-noise -o "$work/exact.clf" \
+  --truth "$work/exact-truth.csv" -q
+"$bin/an-slam" "$work/exact.clf" -o "$work/map.yaml" --trajectory "$work/trajectory.csv" -q
+eval_line=$("$bin/an-eval" traj "$work/trajectory.csv" "$work/exact-truth.csv")
+ate=$(grep -o 'ate_rmse=[0-9.]*' <<<"$eval_line" | cut -d= -f2)
+echo "ATE RMSE $ate m (at most $max_ate)"
+awk -v a="$ate" -v m="$max_ate" 'BEGIN { exit !(a != "" && a <= m) }'
