@@ -211,8 +211,9 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
   ++counts_.searches;
   // The dense pass (no verification) starts close enough to know what the submap saw.
   const bool clip = !needs_verification && options_.dense_known_only != 0;
-  const std::vector<core::Vec2> points =
-      clip ? PointsOnKnownCells(s.grid, n.points, initial) : n.points;
+  std::vector<core::Vec2> seen;
+  if (clip) seen = PointsOnKnownCells(s.grid, n.points, initial);
+  const std::vector<core::Vec2>& points = clip ? seen : n.points;
   std::optional<ScanMatch> match;
   if (static_cast<int>(points.size()) >= (clip ? options_.dense_min_points : 1))
     match = MatchBranchAndBound(s.grid, *stacks_.at(submap), points, initial, min_score, window);
