@@ -20,12 +20,14 @@ void RefineAgainstMap(const std::vector<RangeData>& scans, const std::vector<cor
   for (int round = 0; round < options.rounds; ++round) {
     // The map at the current poses: every node's echoes as points, or a probability grid.
     SurfaceModel surface;
-    std::vector<std::vector<core::Vec2>> placed;
+    std::vector<std::vector<core::Vec2>> placed;  // each node's echoes and sensor, map frame
+    std::vector<core::Vec2> sensors;
     std::optional<ProbabilityGrid> grid;
     if (options.surface != 0) {
       for (int k = 0; k < n; ++k) {
         placed.push_back(Transform(scans[k].returns, (*poses)[k]));
-        surface.Add(placed.back(), (*poses)[k].Apply(scans[k].origin));
+        sensors.push_back((*poses)[k].Apply(scans[k].origin));
+        surface.Add(placed.back(), sensors.back());
       }
     } else {
       grid = BuildProbabilityGrid(scans, *poses, map);
@@ -37,10 +39,9 @@ void RefineAgainstMap(const std::vector<RangeData>& scans, const std::vector<cor
       const core::Pose2& p = (*poses)[k];
       Refinement fine;
       if (options.surface != 0) {
-        const core::Vec2 sensor = p.Apply(scans[k].origin);
-        surface.Remove(placed[k], sensor);
+        surface.Remove(placed[k], sensors[k]);
         fine = RefineToSurface(surface, scans[k].returns, p, p, options.surface_refine);
-        surface.Add(placed[k], sensor);
+        surface.Add(placed[k], sensors[k]);
       } else {
         fine = RefineScanPose(*grid, scans[k].returns, p, p, options.refine);
       }

@@ -214,8 +214,9 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
   std::vector<core::Vec2> seen;
   if (clip) seen = PointsOnKnownCells(s.grid, n.points, initial);
   const std::vector<core::Vec2>& points = clip ? seen : n.points;
+  const int needed = clip ? options_.dense_min_points : 1;
   std::optional<ScanMatch> match;
-  if (static_cast<int>(points.size()) >= (clip ? options_.dense_min_points : 1))
+  if (static_cast<int>(points.size()) >= needed)
     match = MatchBranchAndBound(s.grid, *stacks_.at(submap), points, initial, min_score, window);
   if (match) {
     Refinement fine = RefineScanPose(s.grid, points, match->pose, match->pose, options_.refine);
