@@ -43,12 +43,14 @@ void SurfaceModel::Add(const std::vector<core::Vec2>& points, core::Vec2 sensor)
     std::vector<Voxel>* cell = CellOf(p, true);
     auto v = VoxelOf(p, cell);
     if (v == cell->end()) {
-      cell->push_back({Key(Floor(p.x / voxel_), Floor(p.y / voxel_)), p.x, p.y, view.x, view.y, 1});
+      cell->push_back(
+          {p.x, p.y, view.x, view.y, Key(Floor(p.x / voxel_), Floor(p.y / voxel_)), p.x, p.y, 1});
       ++voxels_;
       continue;
     }
     v->sum_x += p.x, v->sum_y += p.y, ++v->count;
     v->view_x += view.x, v->view_y += view.y;
+    v->UpdateMean();
   }
 }
 
@@ -64,6 +66,8 @@ void SurfaceModel::Remove(const std::vector<core::Vec2>& points, core::Vec2 sens
     if (--v->count == 0) {
       cell->erase(v);
       --voxels_;
+    } else {
+      v->UpdateMean();
     }
   }
 }
@@ -71,13 +75,19 @@ void SurfaceModel::Remove(const std::vector<core::Vec2>& points, core::Vec2 sens
 bool SurfaceModel::LocalLine(core::Vec2 q, core::Vec2 view, double radius, int min_points,
                              double max_flatness, core::Vec2* mean, core::Vec2* normal) const {
   const double r2 = radius * radius;
+  // A cell whose square lies farther than this from q holds no point within the radius (the
+  // margin covers a mean's rounding at the cell's edge), so its voxels need not be visited.
+  const double reach = radius + 1e-3;
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
   for (long i = Floor((q.x - radius) / cell_); i <= Floor((q.x + radius) / cell_); ++i) {
+    const double gap_x = std::max({0.0, i * cell_ - q.x, q.x - (i + 1) * cell_});
     for (long j = Floor((q.y - radius) / cell_); j <= Floor((q.y + radius) / cell_); ++j) {
+      const double gap_y = std::max({0.0, j * cell_ - q.y, q.y - (j + 1) * cell_});
+      if (gap_x * gap_x + gap_y * gap_y > reach * reach) continue;
       auto it = cells_.find(Key(i, j));
       if (it == cells_.end()) continue;
       for (const Voxel& v : it->second) {
-        const double x = v.sum_x / v.count - q.x, y = v.sum_y / v.count - q.y;
+        const double x = v.mean_x - q.x, y = v.mean_y - q.y;
         if (x * x + y * y > r2 || v.view_x * view.x + v.view_y * view.y <= 0) continue;
         n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y;
       }

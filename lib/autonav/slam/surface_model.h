@@ -40,10 +40,14 @@ class SurfaceModel {
 
  private:
   struct Voxel {
+    // What a query reads first: the points' mean (kept, so that a query does not divide) and
+    // the sum of unit vectors from each point towards its sensor.
+    double mean_x, mean_y;
+    double view_x, view_y;
     std::int64_t key;
     double sum_x, sum_y;
-    double view_x, view_y;  // sum of unit vectors from the point towards its sensor
     int count;
+    void UpdateMean() { mean_x = sum_x / count, mean_y = sum_y / count; }
   };
   std::int64_t Key(long i, long j) const;
   std::vector<Voxel>* CellOf(core::Vec2 p, bool create);
