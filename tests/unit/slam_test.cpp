@@ -402,6 +402,21 @@ TEST(PoseGraph, GatesALoopClosureThatAsksForMoreCorrectionThanDriftAlongTheGraph
   EXPECT_TRUE(graph.WithinDrift(last, 0, core::Compose(here, {1, 0, 0})));
   EXPECT_FALSE(graph.WithinDrift(last, 0, core::Compose(here, {0, 2.5, 0})));
   EXPECT_TRUE(graph.WithinDrift(last, 0, core::Compose(here, {0.2, 0, 0.05})));
+  // The online search looks no farther than that: 0.3 + 0.05 · 37.5 m, 0.1 + 0.01 · 37.5 rad.
+  const BranchAndBoundOptions window = graph.DriftWindow(37.5);
+  EXPECT_NEAR(window.linear_window, 2.175, 1e-12);
+  EXPECT_NEAR(window.angular_window, 0.475, 1e-12);
+  EXPECT_EQ(graph.DriftWindow(inf).linear_window, options.search.linear_window);
+  EXPECT_EQ(graph.DriftWindow(inf).angular_window, options.search.angular_window);
+  // One search from a vertex gives every vertex's distance: the same as one search per pair.
+  const int node_count = static_cast<int>(graph.nodes().size());
+  const std::vector<double> from_last = graph.GraphDistances(last, inf);
+  const std::vector<double> from_submap = graph.GraphDistances(node_count + 3, inf);
+  for (int s = 0; s < 19; ++s)
+    EXPECT_DOUBLE_EQ(from_last[node_count + s], graph.GraphDistance(last, s, inf)) << s;
+  for (int n = 0; n < node_count; ++n)
+    EXPECT_DOUBLE_EQ(from_submap[n], graph.GraphDistance(n, 3, inf)) << n;
+  EXPECT_EQ(graph.GraphDistances(last, 10)[node_count], inf);  // submap 0, beyond the bound
   // A verified loop closure from the last node to submap 0 ties them, once it is optimised.
   graph.AddConstraint({Constraint::Kind::kLoop, 0, last,
                        core::Between(submaps.all()[0]->local_pose, here), 0.9, false, true,

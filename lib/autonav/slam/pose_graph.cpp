@@ -42,7 +42,7 @@ void PoseGraph::AddNode(double t, const core::Pose2& local, std::vector<core::Ve
   std::vector<std::pair<int, int>> pairs;
   for (const auto& [s, stack] : stacks_)
     if (stack && InReach(id, s)) pairs.push_back({id, s});
-  SearchSampled(pairs, options_.max_searches_per_node);
+  SearchSampled(pairs, options_.max_searches_per_node, id);
   if (++nodes_since_optimization_ >= options_.optimize_every)
     Optimize(options_.optimizer.max_iterations, false);
 }
@@ -75,15 +75,27 @@ bool PoseGraph::Tied(int index) const {
 }
 
 double PoseGraph::GraphDistance(int node, int submap, double bound) const {
+  std::vector<double> dist;
+  return Distances(node, static_cast<int>(nodes_.size()) + submap, bound, &dist);
+}
+
+std::vector<double> PoseGraph::GraphDistances(int source, double bound) const {
+  std::vector<double> dist;
+  Distances(source, -1, bound, &dist);
+  return dist;
+}
+
+double PoseGraph::Distances(int source, int target, double bound,
+                            std::vector<double>* distances) const {
   const double inf = std::numeric_limits<double>::infinity();
   const int n_count = static_cast<int>(nodes_.size());
   // Vertices: nodes 0..N-1, then submaps.
-  std::vector<double> dist(n_count + constraints_by_submap_.size(), inf);
+  std::vector<double>& dist = *distances;
+  dist.assign(n_count + std::max(constraints_by_submap_.size(), submap_global_.size()), inf);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  dist[node] = 0;
-  queue.push({0, node});
-  const int target = n_count + submap;
+  dist[source] = 0;
+  queue.push({0, source});
   auto relax = [&](int v, double d) {
     if (d < dist[v] && d <= bound) {
       dist[v] = d;
@@ -124,7 +136,7 @@ double PoseGraph::GraphDistance(int node, int submap, double bound) const {
       }
     }
   }
-  return inf;
+  return target >= 0 ? dist[target] : inf;
 }
 
 double PoseGraph::Novelty(const core::Pose2& local) const {
@@ -145,7 +157,7 @@ void PoseGraph::SubmapsFinished(const std::vector<int>& ids) {
     std::vector<std::pair<int, int>> pairs;
     for (int n = 0; n < static_cast<int>(nodes_.size()); ++n)
       if (InReach(n, s)) pairs.push_back({n, s});
-    SearchSampled(pairs, options_.max_searches_per_submap);
+    SearchSampled(pairs, options_.max_searches_per_submap, static_cast<int>(nodes_.size()) + s);
   }
 }
 
@@ -156,14 +168,40 @@ bool PoseGraph::InReach(int node, int submap) const {
   return std::hypot(n.global.x - s.x, n.global.y - s.y) <= options_.max_constraint_distance;
 }
 
-void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int cap) {
+void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int cap, int source) {
   if (pairs.empty()) return;
   // Expected searches: min(sampling_ratio, cap / |pairs|) · Σ novelty.
   double ratio = options_.sampling_ratio;
   if (cap > 0) ratio = std::min(ratio, cap / static_cast<double>(pairs.size()));
-  for (const auto& [n, s] : pairs)
-    if (Sampled(ratio * nodes_[n].novelty))
+  const int n_count = static_cast<int>(nodes_.size());
+  std::vector<double> dist;  // from `source`, once a pair is sampled
+  for (const auto& [n, s] : pairs) {
+    if (!Sampled(ratio * nodes_[n].novelty)) continue;
+    if (options_.drift_per_metre <= 0) {
       SearchLoop(n, s, options_.search, options_.min_score, true);
+      continue;
+    }
+    // Far enough that the whole window is within the gate's reach.
+    const double far = std::max(
+        (options_.search.linear_window - options_.drift_translation) / options_.drift_per_metre,
+        (options_.search.angular_window - options_.drift_rotation) /
+            options_.drift_rotation_per_metre);
+    if (dist.empty()) Distances(source, -1, far, &dist);
+    const int other = source < n_count ? n_count + s : n;
+    SearchLoop(n, s, DriftWindow(dist[other]), options_.min_score, true);
+  }
+}
+
+BranchAndBoundOptions PoseGraph::DriftWindow(double distance) const {
+  // Measured 2026-12-18: a search of the whole window that finds nothing (most searches) cost
+  // 1 ms on environment-1 and was a third of the run.
+  BranchAndBoundOptions window = options_.search;
+  window.linear_window = std::min(window.linear_window,
+                                  options_.drift_translation + options_.drift_per_metre * distance);
+  window.angular_window =
+      std::min(window.angular_window,
+               options_.drift_rotation + options_.drift_rotation_per_metre * distance);
+  return window;
 }
 
 std::optional<std::array<double, 9>> PoseGraph::LoopInformation(

@@ -84,7 +84,9 @@ struct PoseGraphOptions {
   // free across loop closures already optimised), and likewise for the heading. Aliasing worlds (a
   // row of identical rooms, a corridor with doors at a fixed pitch) give matches that score as well
   // as true ones, agree with their neighbours, and lie metres off a graph that is only centimetres
-  // wrong. drift_per_metre = 0 turns it off.
+  // wrong. The online search's window is cut to the same bound (DriftWindow): a match beyond it
+  // would be refused, and where the graph is tied close by the search is then small and cheap.
+  // drift_per_metre = 0 turns both off.
   double drift_translation = 0.3, drift_per_metre = 0.05;        // m, m/m
   double drift_rotation = 0.1, drift_rotation_per_metre = 0.01;  // rad, rad/m
   // The gate on the dense pass too (1), or on the online search only (0). Measured 2026-12-17:
@@ -168,9 +170,15 @@ class PoseGraph {
   // trajectory (the distance local SLAM travelled), and free across loop closures already
   // optimised (Tied). Infinity when it is longer than `bound`.
   double GraphDistance(int node, int submap, double bound) const;
+  // The same from one vertex (a node, or submap s as nodes().size() + s) to every vertex, in that
+  // numbering: one search for all the pairs a new node or a finished submap is searched in.
+  std::vector<double> GraphDistances(int source, double bound) const;
   // Whether a match that puts the node at `implied` (global) asks for no more correction of the
   // current estimate than drift along the graph could explain (PoseGraphOptions::drift_per_metre).
   bool WithinDrift(int node, int submap, const core::Pose2& implied) const;
+  // The online search's window for a pair `distance` apart through the graph: no wider than the
+  // correction WithinDrift lets a match ask for (a match beyond it would be refused anyway).
+  BranchAndBoundOptions DriftWindow(double distance) const;
 
  private:
   void SearchLoop(int node, int submap, const BranchAndBoundOptions& window, double min_score,
@@ -188,7 +196,11 @@ class PoseGraph {
   bool InReach(int node, int submap) const;
   // Searches `pairs` (node, submap) at sampling_ratio, or fewer so that about `cap` are searched,
   // each pair further weighted by its node's novelty.
-  void SearchSampled(const std::vector<std::pair<int, int>>& pairs, int cap);
+  // `source` is the vertex all the pairs share (see GraphDistances): the node or the submap.
+  void SearchSampled(const std::vector<std::pair<int, int>>& pairs, int cap, int source);
+  // Dijkstra from `source` up to `bound` (see GraphDistance), stopping early at `target` (-1:
+  // none); fills `dist` and returns the distance to `target`.
+  double Distances(int source, int target, double bound, std::vector<double>* dist) const;
   double Novelty(const core::Pose2& local) const;
   // Appends a constraint and indexes it by node and submap.
   void Push(const Constraint& constraint);
