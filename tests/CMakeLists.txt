@@ -65,4 +65,8 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME badinput/every-tool
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/badinput/matrix.py
                    --bin ${CMAKE_BINARY_DIR}/bin --check-tools)
+  # maps/from_movingai.py: whole, cropped and drawn at several pixels per cell; bad options.
+  add_test(NAME maps/from-movingai
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/from_movingai_test.py
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/from-movingai)
 endif()
