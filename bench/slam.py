@@ -4,9 +4,11 @@
 closures, CPU time and peak memory on every noisy Radish log of ../shared/data/carmen (each
 NAME-noisy-*.clf.gz beside its NAME-truth.csv), the raw odometry's accuracy for comparison, and
 the maps of simulated explorations of maps/environment-1.yaml and environment-2.yaml against the
-true worlds.
+true worlds, and of a world no setting was chosen on (a crop of MovingAI's 8room_000, when
+--movingai holds it).
 
-usage: bench/slam.py [OUT_DIR] [--data DIR] [--reps 3] [--sim-seeds 3] [--corrupt-seeds 3]
+usage: bench/slam.py [OUT_DIR] [--data DIR] [--movingai DIR] [--reps 3] [--sim-seeds 3]
+                     [--corrupt-seeds 3]
 
 Beyond the shipped noisy logs, each NAME-corrected log is given fresh odometry noise with
 `an-sim corrupt` (seeds 2..N, the noise model of the shipped ones) and mapped once: accuracy on
@@ -94,10 +96,20 @@ def bench_corrupt(corrected, out, seed):
 
 # The simulated worlds: name, start pose, file prefix (environment-1 keeps the old names).
 SIM_WORLDS = [("environment-1", "1,1,0", "sim-"), ("environment-2", "2,10,0", "sim-env2-")]
+# A world no setting was chosen on, when the MovingAI data is there: the top-left 33 x 33 cells of
+# 8room_000 at 1 m (16 look-alike rooms of 7 x 7 m behind 1 m doorways), 10 pixels per cell.
+ROOMS = ("8room_000-33x33", "4.5,4.5,0", "sim-rooms-")
 
 
-def bench_sim(out, world_name, start, prefix, seed, reps):
-    world = os.path.join(root, "maps", world_name + ".yaml")
+def rooms_world(movingai, out):
+    world = os.path.join(out, ROOMS[0] + ".yaml")
+    run([sys.executable, os.path.join(root, "maps", "from_movingai.py"), movingai, "--resolution",
+         "1", "--crop", "33,33", "--subcells", "10", "-o", world])
+    return world
+
+
+def bench_sim(out, world_name, start, prefix, seed, reps, world=None):
+    world = world or os.path.join(root, "maps", world_name + ".yaml")
     stem = os.path.join(out, f"{prefix}{seed}")
     log, truth, yaml, traj = (stem + ext for ext in (".clf", "-truth.csv", ".yaml", ".csv"))
     run(["an-sim", "explore", world, "--start", start, "-o", log, "--truth", truth,
@@ -118,6 +130,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("out", nargs="?", default="out/bench/slam")
     ap.add_argument("--data", default=os.path.join(root, "..", "shared", "data", "carmen"))
+    ap.add_argument("--movingai", default=os.path.join(root, "..", "shared", "data", "movingai"))
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--sim-seeds", type=int, default=3)
     ap.add_argument("--corrupt-seeds", type=int, default=3)
@@ -133,6 +146,11 @@ def main():
                for s in range(2, a.corrupt_seeds + 1)]
     sims = [bench_sim(a.out, w, start, prefix, s, a.reps) for w, start, prefix in SIM_WORLDS
             for s in range(1, a.sim_seeds + 1)]
+    movingai = os.path.join(a.movingai, "8room_000.map")
+    if os.path.exists(movingai):
+        world = rooms_world(movingai, a.out)
+        sims += [bench_sim(a.out, ROOMS[0], ROOMS[1], ROOMS[2], s, a.reps, world)
+                 for s in range(1, a.sim_seeds + 1)]
     md = ["| log | scans | ATE RMSE (m) | ATE max (m) | RPE median / RMSE (m) | odometry ATE RMSE (m) "
           "| odometry RPE median (m) | loop closures accepted / rejected / removed | CPU (s) "
           "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 12]
@@ -165,7 +183,10 @@ def main():
         md.append(f"| {r['log']} | {float(s['ate_rmse']):.4f} | {float(s['ate_max']):.4f} | "
                   f"{float(s['rpe_trans_median']):.4f} | {r['cpu']:.1f} | {r['mem']:.0f} |")
     md += ["", "Simulated explorations (an-sim explore, 5 Hz, 181 beams, 8 m; environment-1 from "
-           "1,1,0, environment-2 from 2,10,0):", "",
+           "1,1,0, environment-2 from 2,10,0; 8room_000-33x33, a world no setting was chosen on, "
+           "is MovingAI's 8room_000 cropped to its top-left 33 x 33 cells at 1 m, "
+           "`maps/from_movingai.py --resolution 1 --crop 33,33 --subcells 10`, from 4.5,4.5,0):",
+           "",
            "| world | seed | ATE RMSE (m) | RPE median (m) | map precision | recall | F1 (1 cell) | CPU (s) "
            "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 11]
     for r in sims:
