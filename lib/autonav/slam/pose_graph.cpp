@@ -174,6 +174,11 @@ void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int
   double ratio = options_.sampling_ratio;
   if (cap > 0) ratio = std::min(ratio, cap / static_cast<double>(pairs.size()));
   const int n_count = static_cast<int>(nodes_.size());
+  // Pairs farther apart than this through the graph get the whole window.
+  const double far = std::max(
+      (options_.search.linear_window - options_.drift_translation) / options_.drift_per_metre,
+      (options_.search.angular_window - options_.drift_rotation) /
+          options_.drift_rotation_per_metre);
   std::vector<double> dist;  // from `source`, once a pair is sampled
   for (const auto& [n, s] : pairs) {
     if (!Sampled(ratio * nodes_[n].novelty)) continue;
@@ -181,14 +186,9 @@ void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int
       SearchLoop(n, s, options_.search, options_.min_score, true);
       continue;
     }
-    // Far enough that the whole window is within the gate's reach.
-    const double far = std::max(
-        (options_.search.linear_window - options_.drift_translation) / options_.drift_per_metre,
-        (options_.search.angular_window - options_.drift_rotation) /
-            options_.drift_rotation_per_metre);
-    if (dist.empty()) Distances(source, -1, far, &dist);
-    const int other = source < n_count ? n_count + s : n;
-    SearchLoop(n, s, DriftWindow(dist[other]), options_.min_score, true);
+    if (dist.empty()) dist = GraphDistances(source, far);
+    SearchLoop(n, s, DriftWindow(dist[source < n_count ? n_count + s : n]), options_.min_score,
+               true);
   }
 }
 
