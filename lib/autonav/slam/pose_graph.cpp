@@ -256,6 +256,19 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
   std::optional<ScanMatch> match;
   if (static_cast<int>(points.size()) >= needed)
     match = MatchBranchAndBound(s.grid, *stacks_.at(submap), points, initial, min_score, window);
+  // An online window narrowed by DriftWindow must not hide a better match farther off: the whole
+  // window's best would have been gated, and in a world of look-alike rooms the narrowed search
+  // then accepted the near twin instead (an environment-2 map broke, ATE 0.012 -> 1.47 m). A
+  // search of the whole window for anything better is cheap: it needs the match's own score.
+  if (match && needs_verification &&
+      (window.linear_window < options_.search.linear_window ||
+       window.angular_window < options_.search.angular_window) &&
+      MatchBranchAndBound(s.grid, *stacks_.at(submap), points, initial, match->score + 1e-9,
+                          options_.search)) {
+    ++counts_.gated;
+    counts_.search_seconds += SecondsSince(start);
+    return;
+  }
   if (match) {
     Refinement fine = RefineScanPose(s.grid, points, match->pose, match->pose, options_.refine);
     if (options_.surface != 0) PolishGridMatch(s.surface, points, options_.surface_refine, &fine);
