@@ -49,6 +49,11 @@ add_test(NAME slam/environment-1-exact-accuracy
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slam_accuracy.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_SOURCE_DIR}/maps/environment-1.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/slam-accuracy 0.01)
+# The same with noise and 5 % of echoes lost (beams reading the maximum range).
+add_test(NAME slam/environment-1-lost-echoes-accuracy
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slam_accuracy.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_SOURCE_DIR}/maps/environment-1.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/slam-lost-echoes 0.01 --max-range-prob 0.05 --seed 1)
 
 # The bad-input matrix (badinput/matrix.py, Python 3 stdlib): every tool x every malformed-input
 # class runs the real binary and asserts the exit status, the one-line message and that no output

@@ -2,11 +2,17 @@
 # The SLAM accuracy floor on exact data: an environment-1 exploration with no noise at all, mapped
 # by an-slam, must stay within MAX_ATE of the truth. Before the dense pass matched only the echoes
 # on cells a submap had seen it was 0.021 m (maps 0.4 % small); since, 0.0048 m.
-# Usage: slam_accuracy.sh BIN_DIR WORLD_YAML WORK_DIR MAX_ATE
+# With SIM_OPTIONS the log is simulated with them instead of --no-noise: with
+# --max-range-prob 0.05 (5 % of echoes lost) it was 0.015 m while every lost echo cleared free
+# space through its wall; since such short runs count as dropouts (dropout_run), 0.0064 m.
+# Usage: slam_accuracy.sh BIN_DIR WORLD_YAML WORK_DIR MAX_ATE [SIM_OPTIONS...]
 set -euo pipefail
 bin=$1 world=$2 work=$3 max_ate=$4
+shift 4
+sim_options=("$@")
+[ ${#sim_options[@]} -gt 0 ] || sim_options=(--no-noise)
 mkdir -p "$work"
-"$bin/an-sim" explore "$world" --start 1,1,0 --no-noise -o "$work/exact.clf" \
+"$bin/an-sim" explore "$world" --start 1,1,0 "${sim_options[@]}" -o "$work/exact.clf" \
   --truth "$work/exact-truth.csv" -q
 "$bin/an-slam" "$work/exact.clf" -o "$work/map.yaml" --trajectory "$work/trajectory.csv" -q
 eval_line=$("$bin/an-eval" traj "$work/trajectory.csv" "$work/exact-truth.csv")

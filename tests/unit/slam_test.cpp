@@ -15,6 +15,7 @@
 #include "autonav/slam/pose_graph.h"
 #include "autonav/slam/pose_graph_optimizer.h"
 #include "autonav/slam/probability_grid.h"
+#include "autonav/slam/range_data.h"
 #include "autonav/slam/range_inserter.h"
 #include "autonav/slam/scan_refiner.h"
 #include "autonav/slam/slam.h"
@@ -114,6 +115,31 @@ TEST(ProbabilityGrid, PointsOnKnownCellsKeepsWhatTheGridSawAtThePose) {
   EXPECT_DOUBLE_EQ(known[0].y, 0.1);
   EXPECT_DOUBLE_EQ(known[2].y, -0.1);
   EXPECT_TRUE(PointsOnKnownCells(grid, points, Pose2{5, 5, 0}).empty());
+}
+
+TEST(ScanToRangeData, AShortRunOfMissingEchoesBetweenEchoesIsADropout) {
+  core::LaserScan scan;
+  scan.has_pose = false;
+  scan.max_range = 8;
+  // Echoes at 1 m; no echo on beam 1 (a run of one), beams 3-6 (four), beam 8 (the scan's end).
+  scan.ranges = {1, 8, 1, 8, 8, 8, 8, 1, 8};
+  RangeOptions options;
+  options.dropout_run = 3;
+  RangeData data = ScanToRangeData(scan, options);
+  EXPECT_EQ(data.returns.size(), 3u);
+  // Beam 1 clears nothing; the run of four and the unbracketed last beam are open space.
+  ASSERT_EQ(data.misses.size(), 5u);
+  for (const Vec2& p : data.misses) EXPECT_NEAR(core::Norm(p), options.missing_ray_length, 1e-9);
+  EXPECT_NEAR(std::atan2(data.misses[0].y, data.misses[0].x), scan.BeamAngle(3), 1e-12);
+  // A run of four is a dropout once dropout_run allows four; 0 keeps every miss.
+  options.dropout_run = 4;
+  EXPECT_EQ(ScanToRangeData(scan, options).misses.size(), 1u);
+  options.dropout_run = 0;
+  EXPECT_EQ(ScanToRangeData(scan, options).misses.size(), 6u);
+  // Readings too close to count do not bracket a run: beam 1 stays open space.
+  scan.ranges = {0.01, 8, 1};
+  options.dropout_run = 3;
+  EXPECT_EQ(ScanToRangeData(scan, options).misses.size(), 1u);
 }
 
 TEST(TraceCells, VisitsEveryCrossedCellInOrder) {

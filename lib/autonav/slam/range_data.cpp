@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/slam/range_data.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_set>
@@ -13,12 +14,31 @@ RangeData ScanToRangeData(const core::LaserScan& scan, const RangeOptions& optio
   RangeData data;
   data.origin = laser.position();
   const double max_range = std::min(options.max_range, scan.max_range - 1e-6);
-  for (size_t k = 0; k < scan.ranges.size(); ++k) {
-    double r = scan.ranges[k];
-    if (!std::isfinite(r) || r < options.min_range) continue;
-    double a = scan.BeamAngle(k);
-    bool echo = r < max_range;
-    double length = echo ? r : options.missing_ray_length;
+  const size_t n = scan.ranges.size();
+  // Per beam: an echo (1), no echo (0), or nothing usable (-1: too close or not finite).
+  std::vector<int> kind(n);
+  for (size_t k = 0; k < n; ++k) {
+    const double r = scan.ranges[k];
+    kind[k] = !std::isfinite(r) || r < options.min_range ? -1 : r < max_range ? 1 : 0;
+  }
+  // Runs of misses bracketed by echoes, no longer than dropout_run, are dropouts.
+  for (size_t k = 0; k < n;) {
+    if (kind[k] != 0) {
+      ++k;
+      continue;
+    }
+    size_t end = k;
+    while (end < n && kind[end] == 0) ++end;
+    if (k > 0 && end < n && kind[k - 1] == 1 && kind[end] == 1 &&
+        end - k <= static_cast<size_t>(std::max(options.dropout_run, 0)))
+      for (size_t m = k; m < end; ++m) kind[m] = -1;
+    k = end;
+  }
+  for (size_t k = 0; k < n; ++k) {
+    if (kind[k] < 0) continue;
+    const bool echo = kind[k] == 1;
+    const double length = echo ? scan.ranges[k] : options.missing_ray_length;
+    const double a = scan.BeamAngle(k);
     core::Vec2 p = laser.Apply({length * std::cos(a), length * std::sin(a)});
     (echo ? data.returns : data.misses).push_back(p);
   }

@@ -22,11 +22,16 @@ struct RangeOptions {
   double min_range = 0.05;        // closer readings are the robot itself
   double max_range = 30;          // farther echoes are treated as misses
   double missing_ray_length = 5;  // how far a beam without an echo clears space
+  // A run of at most this many beams without an echo, between two beams with echoes, is taken
+  // for dropouts (a dark or shiny spot on a wall, not a window onto open space) and clears
+  // nothing: cleared missing_ray_length through the wall, 5 % of such beams broke a simulated
+  // environment-2 map (docs/slam.md). 0 keeps every miss.
+  int dropout_run = 3;
 };
 
 // The scan in the robot's frame: the laser's offset on the robot comes from the log (laser pose
 // relative to the robot pose), readings at or beyond the scan's max_range or options.max_range are
-// misses, readings below min_range and non-finite readings are dropped.
+// misses (but see dropout_run), readings below min_range and non-finite readings are dropped.
 RangeData ScanToRangeData(const core::LaserScan& scan, const RangeOptions& options);
 
 // `data` moved by `pose` (robot frame to the pose's parent frame).
