@@ -4,8 +4,9 @@
 # on cells a submap had seen it was 0.021 m (maps 0.4 % small); since, 0.0048 m.
 # With SIM_OPTIONS the log is simulated with them instead of --no-noise: with
 # --max-range-prob 0.05 (5 % of echoes lost) it was 0.015 m while every lost echo cleared free
-# space through its wall; since such short runs count as dropouts (dropout_run), 0.0064 m.
-# Usage: slam_accuracy.sh BIN_DIR WORLD_YAML WORK_DIR MAX_ATE [SIM_OPTIONS...]
+# space through its wall; with such short runs taken for dropouts (SLAM_OPTIONS='--param
+# dropout_run=3', off by default), 0.0064 m.
+# Usage: [SLAM_OPTIONS=...] slam_accuracy.sh BIN_DIR WORLD_YAML WORK_DIR MAX_ATE [SIM_OPTIONS...]
 set -euo pipefail
 bin=$1 world=$2 work=$3 max_ate=$4
 shift 4
@@ -14,7 +15,9 @@ sim_options=("$@")
 mkdir -p "$work"
 "$bin/an-sim" explore "$world" --start 1,1,0 "${sim_options[@]}" -o "$work/exact.clf" \
   --truth "$work/exact-truth.csv" -q
-"$bin/an-slam" "$work/exact.clf" -o "$work/map.yaml" --trajectory "$work/trajectory.csv" -q
+# shellcheck disable=SC2086  # SLAM_OPTIONS is a list of words
+"$bin/an-slam" "$work/exact.clf" -o "$work/map.yaml" --trajectory "$work/trajectory.csv" -q \
+  ${SLAM_OPTIONS:-}
 eval_line=$("$bin/an-eval" traj "$work/trajectory.csv" "$work/exact-truth.csv")
 ate=$(grep -o 'ate_rmse=[0-9.]*' <<<"$eval_line" | cut -d= -f2)
 echo "ATE RMSE $ate m (at most $max_ate)"

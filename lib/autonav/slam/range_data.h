@@ -24,9 +24,11 @@ struct RangeOptions {
   double missing_ray_length = 5;  // how far a beam without an echo clears space
   // A run of at most this many beams without an echo, between two beams with echoes, is taken
   // for dropouts (a dark or shiny spot on a wall, not a window onto open space) and clears
-  // nothing: cleared missing_ray_length through the wall, 5 % of such beams broke a simulated
-  // environment-2 map (docs/slam.md). 0 keeps every miss.
-  int dropout_run = 3;
+  // nothing. Off (0) by default: at 3 it mends logs that lose echoes (5 % lost: environment-1
+  // ATE 0.015 -> 0.006 m, an environment-2 exploration 0.18 -> 0.012 m) and helps ACES (8 seeds,
+  // mean 0.116 -> 0.106 m), but it broke two of three clean environment-2 explorations (ATE
+  // 0.013 -> 1.39 m, the look-alike rooms' fold), docs/slam.md.
+  int dropout_run = 0;
 };
 
 // The scan in the robot's frame: the laser's offset on the robot comes from the log (laser pose

@@ -140,7 +140,8 @@ struct IntParam {
 
 const std::vector<IntParam>& IntParams() {
   static const std::vector<IntParam> params = {
-      {"dropout_run", "beams without an echo between two echoes, at most, taken for dropouts",
+      {"dropout_run",
+       "beams without an echo between two echoes, at most, taken for dropouts (0: none)",
        [](SlamOptions* o) { return &o->range.dropout_run; }, 0, 100000},
       {"scans_per_submap", "scans before a new submap begins (each holds twice this)",
        [](SlamOptions* o) { return &o->local.scans_per_submap; }, 1, 100000},
