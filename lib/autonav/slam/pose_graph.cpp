@@ -173,6 +173,12 @@ void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int
   // Expected searches: min(sampling_ratio, cap / |pairs|) · Σ novelty.
   double ratio = options_.sampling_ratio;
   if (cap > 0) ratio = std::min(ratio, cap / static_cast<double>(pairs.size()));
+  if (options_.drift_per_metre <= 0) {  // no gate: the whole window for every pair
+    for (const auto& [n, s] : pairs)
+      if (Sampled(ratio * nodes_[n].novelty))
+        SearchLoop(n, s, options_.search, options_.min_score, true);
+    return;
+  }
   const int n_count = static_cast<int>(nodes_.size());
   // Pairs farther apart than this through the graph get the whole window.
   const double far = std::max(
@@ -182,10 +188,6 @@ void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int
   std::vector<double> dist;  // from `source`, once a pair is sampled
   for (const auto& [n, s] : pairs) {
     if (!Sampled(ratio * nodes_[n].novelty)) continue;
-    if (options_.drift_per_metre <= 0) {
-      SearchLoop(n, s, options_.search, options_.min_score, true);
-      continue;
-    }
     if (dist.empty()) dist = GraphDistances(source, far);
     SearchLoop(n, s, DriftWindow(dist[source < n_count ? n_count + s : n]), options_.min_score,
                true);

@@ -22,7 +22,7 @@ RangeData ScanToRangeData(const core::LaserScan& scan, const RangeOptions& optio
     kind[k] = !std::isfinite(r) || r < options.min_range ? -1 : r < max_range ? 1 : 0;
   }
   // Runs of misses bracketed by echoes, no longer than dropout_run, are dropouts.
-  for (size_t k = 0; k < n;) {
+  for (size_t k = 0; options.dropout_run > 0 && k < n;) {
     if (kind[k] != 0) {
       ++k;
       continue;
@@ -30,7 +30,7 @@ RangeData ScanToRangeData(const core::LaserScan& scan, const RangeOptions& optio
     size_t end = k;
     while (end < n && kind[end] == 0) ++end;
     if (k > 0 && end < n && kind[k - 1] == 1 && kind[end] == 1 &&
-        end - k <= static_cast<size_t>(std::max(options.dropout_run, 0)))
+        end - k <= static_cast<size_t>(options.dropout_run))
       for (size_t m = k; m < end; ++m) kind[m] = -1;
     k = end;
   }
