@@ -405,12 +405,55 @@ TEST(PoseGraph, ANodeCountsTowardsLoopSearchesByItsNovelty) {
   EXPECT_DOUBLE_EQ(off.nodes()[1].novelty, 1);
 }
 
+TEST(PoseGraph, LearnsTheDriftRateItAllowsFromVerifiedClosures) {
+  RangeInserter inserter(0.55, 0.49);
+  ActiveSubmaps submaps(2, 0.05, inserter);
+  PoseGraphOptions options;
+  options.drift_translation = 0.3;
+  options.drift_per_metre = 0.05;
+  options.drift_learn_factor = 2;
+  options.drift_min_per_metre = 0.02;
+  PoseGraph graph(options, submaps);
+  for (int k = 0; k < 10; ++k) {
+    const Pose2 pose{static_cast<double>(k), 0, 0};
+    graph.AddNode(k, pose, {}, submaps.Insert({pose.position(), {}, {}}));
+    graph.SubmapsFinished(submaps.just_finished());
+  }
+  // No closure yet: the floor, 0.3 + 0.02 · 50 m.
+  EXPECT_NEAR(graph.DriftRate(), 0.02, 1e-12);
+  EXPECT_NEAR(graph.DriftWindow(50).linear_window, 1.3, 1e-12);
+  const Pose2 here = graph.nodes()[9].global;
+  // 0.8 m of correction needs (0.8 - 0.3) / 0.02 = 25 m of graph; submap 0 is 7.5 m away.
+  EXPECT_FALSE(graph.WithinDrift(9, 0, core::Compose(here, {0.8, 0, 0})));
+  EXPECT_FALSE(graph.WithinDrift(9, 0, core::Compose(here, {0.6, 0, 0})));
+  Constraint loop;
+  loop.kind = Constraint::Kind::kLoop;
+  loop.node = 9;
+  loop.drift_rate = 0.005;  // below half the floor: the floor stays
+  graph.AddConstraint(loop);
+  EXPECT_NEAR(graph.DriftRate(), 0.02, 1e-12);
+  loop.drift_rate = 0.015;  // twice that, 0.03, is the rate now
+  loop.verified = false;    // ... but only once verified
+  graph.AddConstraint(loop);
+  EXPECT_NEAR(graph.DriftRate(), 0.02, 1e-12);
+  loop.verified = true;
+  graph.AddConstraint(loop);
+  EXPECT_NEAR(graph.DriftRate(), 0.03, 1e-12);
+  EXPECT_NEAR(graph.DriftWindow(50).linear_window, 1.8, 1e-12);
+  loop.drift_rate = 0.04;  // twice that is beyond drift_per_metre, the cap
+  graph.AddConstraint(loop);
+  EXPECT_NEAR(graph.DriftRate(), 0.05, 1e-12);
+  // 0.6 m now needs (0.6 - 0.3) / 0.05 = 6 m of graph, and there are 7.5.
+  EXPECT_TRUE(graph.WithinDrift(9, 0, core::Compose(here, {0.6, 0, 0})));
+}
+
 TEST(PoseGraph, GatesALoopClosureThatAsksForMoreCorrectionThanDriftAlongTheGraph) {
   RangeInserter inserter(0.55, 0.49);
   ActiveSubmaps submaps(2, 0.05, inserter);  // a submap every 2 nodes, each finished at 4
   PoseGraphOptions options;
   options.drift_translation = 0.3;
   options.drift_per_metre = 0.05;
+  options.drift_learn_factor = 0;  // the fixed rate (the learned one: the test below)
   PoseGraph graph(options, submaps);
   // 40 nodes 1 m apart along x, with no echoes (nothing to match).
   for (int k = 0; k < 40; ++k) {

@@ -16,6 +16,10 @@
 namespace autonav::slam {
 using core::SecondsSince;
 
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}  // namespace
+
 PoseGraph::PoseGraph(const PoseGraphOptions& options, const ActiveSubmaps& submaps)
     : options_(options), submaps_(submaps) {}
 
@@ -47,7 +51,10 @@ void PoseGraph::AddNode(double t, const core::Pose2& local, std::vector<core::Ve
     Optimize(options_.optimizer.max_iterations, false);
 }
 
-void PoseGraph::AddConstraint(const Constraint& constraint) { Push(constraint); }
+void PoseGraph::AddConstraint(const Constraint& constraint) {
+  Push(constraint);
+  if (constraint.kind == Constraint::Kind::kLoop && constraint.verified) LearnDrift(constraint);
+}
 
 void PoseGraph::Push(const Constraint& c) {
   const int index = static_cast<int>(constraints_.size());
@@ -176,21 +183,21 @@ void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int
   if (options_.drift_per_metre <= 0) {  // no gate: the whole window for every pair
     for (const auto& [n, s] : pairs)
       if (Sampled(ratio * nodes_[n].novelty))
-        SearchLoop(n, s, options_.search, options_.min_score, true);
+        SearchLoop(n, s, options_.search, options_.min_score, true, kInfinity);
     return;
   }
   const int n_count = static_cast<int>(nodes_.size());
   // Pairs farther apart than this through the graph get the whole window.
-  const double far = std::max(
-      (options_.search.linear_window - options_.drift_translation) / options_.drift_per_metre,
-      (options_.search.angular_window - options_.drift_rotation) /
-          options_.drift_rotation_per_metre);
+  const double far =
+      std::max((options_.search.linear_window - options_.drift_translation) / DriftRate(),
+               (options_.search.angular_window - options_.drift_rotation) /
+                   options_.drift_rotation_per_metre);
   std::vector<double> dist;  // from `source`, once a pair is sampled
   for (const auto& [n, s] : pairs) {
     if (!Sampled(ratio * nodes_[n].novelty)) continue;
     if (dist.empty()) dist = GraphDistances(source, far);
-    SearchLoop(n, s, DriftWindow(dist[source < n_count ? n_count + s : n]), options_.min_score,
-               true);
+    const double distance = dist[source < n_count ? n_count + s : n];
+    SearchLoop(n, s, DriftWindow(distance), options_.min_score, true, distance);
   }
 }
 
@@ -198,12 +205,22 @@ BranchAndBoundOptions PoseGraph::DriftWindow(double distance) const {
   // Measured 2026-12-18: a search of the whole window that finds nothing (most searches) cost
   // 1 ms on environment-1 and was a third of the run.
   BranchAndBoundOptions window = options_.search;
-  window.linear_window = std::min(window.linear_window,
-                                  options_.drift_translation + options_.drift_per_metre * distance);
+  window.linear_window =
+      std::min(window.linear_window, options_.drift_translation + DriftRate() * distance);
   window.angular_window =
       std::min(window.angular_window,
                options_.drift_rotation + options_.drift_rotation_per_metre * distance);
   return window;
+}
+
+double PoseGraph::DriftRate() const {
+  if (options_.drift_learn_factor <= 0) return options_.drift_per_metre;
+  return std::min(options_.drift_per_metre, std::max(options_.drift_min_per_metre,
+                                                     options_.drift_learn_factor * learned_drift_));
+}
+
+void PoseGraph::LearnDrift(const Constraint& verified) {
+  learned_drift_ = std::max(learned_drift_, verified.drift_rate);
 }
 
 std::optional<std::array<double, 9>> PoseGraph::LoopInformation(
@@ -240,7 +257,7 @@ std::optional<std::array<double, 9>> PoseGraph::LoopInformation(
 }
 
 void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& window,
-                           double min_score, bool needs_verification) {
+                           double min_score, bool needs_verification, double distance) {
   if (!InReach(node, submap)) return;  // the dense pass's candidates are not filtered by it
   const PoseGraphNode& n = nodes_[node];
   const core::Pose2& s_global = submap_global_.at(submap);
@@ -278,20 +295,30 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
     // node, far below the metres an aliased room is off; the gate there only refused true
     // closures of a map bent by more than drift_t between places already tied (options_).
     const bool gated = needs_verification || options_.drift_dense != 0;
-    if (gated && !WithinDrift(node, submap,
-                              core::Compose(s_global, core::Between(s.local_pose, fine.pose)))) {
+    const core::Pose2 implied = core::Compose(s_global, core::Between(s.local_pose, fine.pose));
+    if (gated && !WithinDrift(node, submap, implied)) {
       ++counts_.gated;
       counts_.search_seconds += SecondsSince(start);
       return;
     }
+    // The drift this closure shows: its correction beyond drift_translation per metre of graph.
+    double drift_rate = 0;
+    if (std::isfinite(distance)) {
+      const core::Pose2 d = core::Between(n.global, implied);
+      drift_rate = std::max(0.0, std::hypot(d.x, d.y) - options_.drift_translation) /
+                   std::max(distance, options_.drift_learn_distance);
+    }
     const bool verified = !needs_verification || options_.verify_window <= 0;
     Push({Constraint::Kind::kLoop, submap, node, core::Between(s.local_pose, fine.pose),
-          match->score, false, verified, LoopInformation(fine.match_hessian, s.local_pose.theta)});
+          match->score, false, verified, LoopInformation(fine.match_hessian, s.local_pose.theta),
+          drift_rate});
     ++counts_.accepted;
-    if (verified)
+    if (verified) {
       ++counts_.verified;
-    else
+      LearnDrift(constraints_.back());
+    } else {
       Verify(static_cast<int>(constraints_.size()) - 1);
+    }
   } else {
     ++counts_.rejected;
   }
@@ -305,7 +332,7 @@ bool PoseGraph::WithinDrift(int node, int submap, const core::Pose2& implied) co
   const double shift = std::hypot(d.x, d.y), turn = std::abs(d.theta);
   if (shift <= o.drift_translation && turn <= o.drift_rotation) return true;
   // The way through the graph must be long enough to have drifted that far.
-  const double needed = std::max((shift - o.drift_translation) / o.drift_per_metre,
+  const double needed = std::max((shift - o.drift_translation) / DriftRate(),
                                  (turn - o.drift_rotation) / o.drift_rotation_per_metre);
   return GraphDistance(node, submap, needed) >= needed;
 }
@@ -328,6 +355,7 @@ void PoseGraph::Verify(int index) {
     for (Constraint* v : {&constraints_[index], &o}) {
       if (!v->verified) ++counts_.verified;
       v->verified = true;
+      LearnDrift(*v);
     }
   }
 }
@@ -365,7 +393,7 @@ void PoseGraph::DenseSearch() {
         static_cast<int>(near.size()) > options_.dense_max_per_node)
       near.resize(options_.dense_max_per_node);
     for (const auto& [d2, s] : near)
-      SearchLoop(n, s, options_.dense_search, options_.dense_min_score, false);
+      SearchLoop(n, s, options_.dense_search, options_.dense_min_score, false, kInfinity);
   }
   counts_.dense_accepted += counts_.accepted - before;
 }

@@ -87,7 +87,18 @@ struct PoseGraphOptions {
   // wrong. The online search's window is cut to the same bound (DriftWindow): a match beyond it
   // would be refused, and where the graph is tied close by the search is then small and cheap.
   // drift_per_metre = 0 turns both off.
-  double drift_translation = 0.3, drift_per_metre = 0.05;        // m, m/m
+  double drift_translation = 0.3, drift_per_metre = 0.05;  // m, m/m
+  // The translation rate the gate uses is learned from the closures verified so far: each asked
+  // for a correction of shift - drift_translation over its graph distance (at least
+  // drift_learn_distance, so that a short way does not make a few centimetres of match noise a
+  // large rate); the gate allows drift_learn_factor times the largest such rate, but at least
+  // drift_min_per_metre and at most drift_per_metre. Measured 2026-12-18 against the truth of 21
+  // logs: true online closures asked up to 2.3 %/m on the ACES logs (their noisy odometry), never
+  // more than drift_translation on the simulated ones, while the look-alike-room closures that
+  // fold environment-2 asked 3.4-4.4 %/m. One fixed rate cannot tell those apart in both; a rate
+  // learned from the log's own closures can. drift_learn_factor = 0 turns learning off
+  // (drift_per_metre throughout).
+  double drift_learn_factor = 2, drift_min_per_metre = 0.025, drift_learn_distance = 10;
   double drift_rotation = 0.1, drift_rotation_per_metre = 0.01;  // rad, rad/m
   // The gate on the dense pass too (1), or on the online search only (0). Measured 2026-12-17:
   // on an ACES log with fresh odometry noise (seed 2) the dense pass's gate refused 29 true
@@ -119,6 +130,9 @@ struct Constraint {
   bool verified = true;
   // The loop closure's own information shape (PoseGraphOptions::anisotropic_loops).
   std::optional<std::array<double, 9>> sqrt_information;
+  // The drift per metre of graph the closure asked the estimate to correct when it was found
+  // (PoseGraphOptions::drift_learn_factor); 0 for a closure of the dense pass.
+  double drift_rate = 0;
 };
 
 struct PoseGraphCounts {
@@ -149,7 +163,8 @@ class PoseGraph {
   void SubmapsFinished(const std::vector<int>& ids);
   // The dense pass (see PoseGraphOptions::dense_search).
   void DenseSearch();
-  // Adds a constraint directly (tests inject false loop closures this way).
+  // Adds a constraint directly (tests inject false loop closures this way); a verified loop
+  // closure counts into the learned drift rate as a found one does.
   void AddConstraint(const Constraint& constraint);
   // Optimises (with outlier removal) now.
   // Loop closures that stay far off after optimisation are removed only when `remove_outliers`
@@ -179,10 +194,15 @@ class PoseGraph {
   // The online search's window for a pair `distance` apart through the graph: no wider than the
   // correction WithinDrift lets a match ask for (a match beyond it would be refused anyway).
   BranchAndBoundOptions DriftWindow(double distance) const;
+  // The translation drift per metre the gate allows now (PoseGraphOptions::drift_learn_factor).
+  double DriftRate() const;
 
  private:
+  // `distance` is the pair's graph distance where it is known (the online search), else infinity.
   void SearchLoop(int node, int submap, const BranchAndBoundOptions& window, double min_score,
-                  bool needs_verification);
+                  bool needs_verification, double distance);
+  // Counts a verified closure's drift rate into the learned one.
+  void LearnDrift(const Constraint& verified);
   // The whitening of a loop closure from its match's Hessian (see anisotropic_loops).
   std::optional<std::array<double, 9>> LoopInformation(const std::array<double, 9>& match_hessian,
                                                        double submap_theta) const;
@@ -220,6 +240,7 @@ class PoseGraph {
   std::vector<char> optimized_;  // per constraint: verified and kept at the last optimisation
   core::Pose2 local_to_global_;
   double sample_accumulator_ = 0;
+  double learned_drift_ = 0;  // the largest drift_rate of a verified closure
   int nodes_since_optimization_ = 0;
   PoseGraphCounts counts_;
 };

@@ -88,6 +88,15 @@ const std::vector<Param>& Params() {
        "loop-closure drift gate: correction allowed per metre of graph between node and submap "
        "(0: no gate)",
        [](SlamOptions* o) { return &o->global.drift_per_metre; }, 0, 1e4},
+      {"drift_learn",
+       "loop-closure drift gate: allowed rate = this times the largest rate verified closures "
+       "showed (0: drift_per_m throughout)",
+       [](SlamOptions* o) { return &o->global.drift_learn_factor; }, 0, 1e4},
+      {"drift_min_per_m", "loop-closure drift gate: the learned rate's floor (m/m)",
+       [](SlamOptions* o) { return &o->global.drift_min_per_metre; }, 1e-6, 1e4},
+      {"drift_learn_dist",
+       "loop-closure drift gate: shortest graph distance a closure's rate is taken over (m)",
+       [](SlamOptions* o) { return &o->global.drift_learn_distance; }, 1e-3, 1e6},
       {"drift_r", "loop-closure drift gate: heading correction always allowed (rad)",
        [](SlamOptions* o) { return &o->global.drift_rotation; }, 0, 3.1416},
       {"drift_r_per_m", "loop-closure drift gate: heading correction allowed per metre (rad)",
