@@ -50,10 +50,9 @@ add_test(NAME slam/environment-1-exact-accuracy
                  ${CMAKE_SOURCE_DIR}/maps/environment-1.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/slam-accuracy 0.01)
 # The same with noise and 5 % of echoes lost (beams reading the maximum range), mapped with
-# short runs of lost echoes taken for dropouts (dropout_run, off by default).
+# short runs of lost echoes taken for dropouts (dropout_run, 3 by default).
 add_test(NAME slam/environment-1-lost-echoes-accuracy
-         COMMAND ${CMAKE_COMMAND} -E env "SLAM_OPTIONS=--param dropout_run=3"
-                 bash ${CMAKE_CURRENT_SOURCE_DIR}/slam_accuracy.sh ${CMAKE_BINARY_DIR}/bin
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slam_accuracy.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_SOURCE_DIR}/maps/environment-1.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/slam-lost-echoes 0.01 --max-range-prob 0.05 --seed 1)
 

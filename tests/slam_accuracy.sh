@@ -4,8 +4,8 @@
 # on cells a submap had seen it was 0.021 m (maps 0.4 % small); since, 0.0048 m.
 # With SIM_OPTIONS the log is simulated with them instead of --no-noise: with
 # --max-range-prob 0.05 (5 % of echoes lost) it was 0.015 m while every lost echo cleared free
-# space through its wall; with such short runs taken for dropouts (SLAM_OPTIONS='--param
-# dropout_run=3', off by default), 0.0064 m.
+# space through its wall; with such short runs taken for dropouts (dropout_run=3, the default
+# since the drift gate learns its rate), 0.0064 m.
 # Usage: [SLAM_OPTIONS=...] slam_accuracy.sh BIN_DIR WORLD_YAML WORK_DIR MAX_ATE [SIM_OPTIONS...]
 set -euo pipefail
 bin=$1 world=$2 work=$3 max_ate=$4
