@@ -4,8 +4,8 @@
 closures, CPU time and peak memory on every noisy Radish log of ../shared/data/carmen (each
 NAME-noisy-*.clf.gz beside its NAME-truth.csv), the raw odometry's accuracy for comparison, and
 the maps of simulated explorations of maps/environment-1.yaml and environment-2.yaml against the
-true worlds, and of a world no setting was chosen on (a crop of MovingAI's 8room_000, when
---movingai holds it).
+true worlds, and of two worlds no setting was chosen on (crops of MovingAI's 8room_000 and
+maze512-4-0, when --movingai holds them).
 
 usage: bench/slam.py [OUT_DIR] [--data DIR] [--movingai DIR] [--reps 3] [--sim-seeds 3]
                      [--corrupt-seeds 3]
@@ -96,16 +96,22 @@ def bench_corrupt(corrected, out, seed):
 
 # The simulated worlds: name, start pose, file prefix (environment-1 keeps the old names).
 SIM_WORLDS = [("environment-1", "1,1,0", "sim-"), ("environment-2", "2,10,0", "sim-env2-")]
-# A world no setting was chosen on, when the MovingAI data is there: the top-left 33 x 33 cells of
-# 8room_000 at 1 m (16 look-alike rooms of 7 x 7 m behind 1 m doorways), 10 pixels per cell.
-ROOMS = ("8room_000-33x33", "4.5,4.5,0", "sim-rooms-")
+# Worlds no setting was chosen on, when the MovingAI data is there: name, map, cell size (m), crop
+# (cells), pixels per cell, start pose, file prefix. The top-left 33 x 33 cells of 8room_000 at 1 m
+# (16 look-alike rooms of 7 x 7 m behind 1 m doorways), and the top-left 40 x 40 cells of
+# maze512-4-0 at 0.5 m (a 20 x 20 m maze of 2 m corridors between 0.5 m walls).
+HELD_OUT = [("8room_000-33x33", "8room_000.map", "1", "33,33", "10", "4.5,4.5,0", "sim-rooms-"),
+            ("maze512-4-0-40x40", "maze512-4-0.map", "0.5", "40,40", "5", "1.25,18.75,0",
+             "sim-maze-")]
 
 
-def rooms_world(movingai, out):
-    world = os.path.join(out, ROOMS[0] + ".yaml")
-    run([sys.executable, os.path.join(root, "maps", "from_movingai.py"), movingai, "--resolution",
-         "1", "--crop", "33,33", "--subcells", "10", "-o", world])
-    return world
+def held_out_world(movingai, world, out):
+    name, map_file, resolution, crop, subcells = world[:5]
+    path = os.path.join(out, name + ".yaml")
+    run([sys.executable, os.path.join(root, "maps", "from_movingai.py"),
+         os.path.join(movingai, map_file), "--resolution", resolution, "--crop", crop,
+         "--subcells", subcells, "-o", path])
+    return path
 
 
 def bench_sim(out, world_name, start, prefix, seed, reps, world=None):
@@ -146,11 +152,11 @@ def main():
                for s in range(2, a.corrupt_seeds + 1)]
     sims = [bench_sim(a.out, w, start, prefix, s, a.reps) for w, start, prefix in SIM_WORLDS
             for s in range(1, a.sim_seeds + 1)]
-    movingai = os.path.join(a.movingai, "8room_000.map")
-    if os.path.exists(movingai):
-        world = rooms_world(movingai, a.out)
-        sims += [bench_sim(a.out, ROOMS[0], ROOMS[1], ROOMS[2], s, a.reps, world)
-                 for s in range(1, a.sim_seeds + 1)]
+    for w in HELD_OUT:
+        if os.path.exists(os.path.join(a.movingai, w[1])):
+            path = held_out_world(a.movingai, w, a.out)
+            sims += [bench_sim(a.out, w[0], w[5], w[6], s, a.reps, path)
+                     for s in range(1, a.sim_seeds + 1)]
     md = ["| log | scans | ATE RMSE (m) | ATE max (m) | RPE median / RMSE (m) | odometry ATE RMSE (m) "
           "| odometry RPE median (m) | loop closures accepted / rejected / removed | CPU (s) "
           "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 12]
@@ -183,9 +189,11 @@ def main():
         md.append(f"| {r['log']} | {float(s['ate_rmse']):.4f} | {float(s['ate_max']):.4f} | "
                   f"{float(s['rpe_trans_median']):.4f} | {r['cpu']:.1f} | {r['mem']:.0f} |")
     md += ["", "Simulated explorations (an-sim explore, 5 Hz, 181 beams, 8 m; environment-1 from "
-           "1,1,0, environment-2 from 2,10,0; 8room_000-33x33, a world no setting was chosen on, "
-           "is MovingAI's 8room_000 cropped to its top-left 33 x 33 cells at 1 m, "
-           "`maps/from_movingai.py --resolution 1 --crop 33,33 --subcells 10`, from 4.5,4.5,0):",
+           "1,1,0, environment-2 from 2,10,0). Two worlds no setting was chosen on: 8room_000-33x33 is "
+           "MovingAI's 8room_000 cropped to its top-left 33 x 33 cells at 1 m "
+           "(`maps/from_movingai.py --resolution 1 --crop 33,33 --subcells 10`), from 4.5,4.5,0; "
+           "maze512-4-0-40x40 is maze512-4-0's top-left 40 x 40 cells at 0.5 m "
+           "(`--resolution 0.5 --crop 40,40 --subcells 5`), from 1.25,18.75,0:",
            "",
            "| world | seed | ATE RMSE (m) | RPE median (m) | map precision | recall | F1 (1 cell) | CPU (s) "
            "| log duration (s) | × real time | peak memory (MiB) |", "|" + " --- |" * 11]
