@@ -201,6 +201,9 @@ TEST(CorrelativeMatcher, RecoversAKnownOffset) {
   CorrelativeOptions options;
   options.linear_window = 0.25;  // a window that holds the 0.15 m / 0.08 rad offset
   options.angular_window = 0.35;
+  // A prior weak enough for an offset four times local SLAM's typical one: at the default
+  // translation_cost (25) a candidate 0.15 m off keeps only 57 % of its score.
+  options.translation_cost = 4;
   ScanMatch match = MatchCorrelative(grid, points, {0.55, -0.2, 0.12}, options);
   // Within a cell and an angular step or two (the prior's pull shifts it a little).
   EXPECT_NEAR(match.pose.x, truth.x, 0.05);
