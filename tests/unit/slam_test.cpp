@@ -408,6 +408,15 @@ TEST(PoseGraph, ANodeCountsTowardsLoopSearchesByItsNovelty) {
   EXPECT_DOUBLE_EQ(off.nodes()[1].novelty, 1);
 }
 
+// `count` nodes 1 m apart along x, with no echoes (nothing to match).
+void AddStraightRun(PoseGraph* graph, ActiveSubmaps* submaps, int count) {
+  for (int k = 0; k < count; ++k) {
+    const Pose2 pose{static_cast<double>(k), 0, 0};
+    graph->AddNode(k, pose, {}, submaps->Insert({pose.position(), {}, {}}));
+    graph->SubmapsFinished(submaps->just_finished());
+  }
+}
+
 TEST(PoseGraph, LearnsTheDriftRateItAllowsFromVerifiedClosures) {
   RangeInserter inserter(0.55, 0.49);
   ActiveSubmaps submaps(2, 0.05, inserter);
@@ -417,11 +426,7 @@ TEST(PoseGraph, LearnsTheDriftRateItAllowsFromVerifiedClosures) {
   options.drift_learn_factor = 2;
   options.drift_min_per_metre = 0.02;
   PoseGraph graph(options, submaps);
-  for (int k = 0; k < 10; ++k) {
-    const Pose2 pose{static_cast<double>(k), 0, 0};
-    graph.AddNode(k, pose, {}, submaps.Insert({pose.position(), {}, {}}));
-    graph.SubmapsFinished(submaps.just_finished());
-  }
+  AddStraightRun(&graph, &submaps, 10);
   // No closure yet: the floor, 0.3 + 0.02 · 50 m.
   EXPECT_NEAR(graph.DriftRate(), 0.02, 1e-12);
   EXPECT_NEAR(graph.DriftWindow(50).linear_window, 1.3, 1e-12);
@@ -459,11 +464,7 @@ TEST(PoseGraph, GatesALoopClosureThatAsksForMoreCorrectionThanDriftAlongTheGraph
   options.drift_learn_factor = 0;  // the fixed rate (the learned one: the test below)
   PoseGraph graph(options, submaps);
   // 40 nodes 1 m apart along x, with no echoes (nothing to match).
-  for (int k = 0; k < 40; ++k) {
-    const Pose2 pose{static_cast<double>(k), 0, 0};
-    graph.AddNode(k, pose, {}, submaps.Insert({pose.position(), {}, {}}));
-    graph.SubmapsFinished(submaps.just_finished());
-  }
+  AddStraightRun(&graph, &submaps, 40);
   const int last = 39;
   // Submap 0 holds nodes 0..3: it sits 1.5 m along the trajectory, 37.5 m from the last node.
   const double inf = std::numeric_limits<double>::infinity();

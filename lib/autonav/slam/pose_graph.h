@@ -95,7 +95,7 @@ struct PoseGraphOptions {
   // drift_min_per_metre and at most drift_per_metre. Measured 2026-12-18 against the truth of 21
   // logs: true online closures asked up to 2.3 %/m on the ACES logs (their noisy odometry), never
   // more than drift_translation on the simulated ones, while the look-alike-room closures that
-  // fold environment-2 asked 3.4-4.4 %/m. One fixed rate cannot tell those apart in both; a rate
+  // fold environment-2 asked 3.4-4.9 %/m. One fixed rate cannot tell those apart in both; a rate
   // learned from the log's own closures can. drift_learn_factor = 0 turns learning off
   // (drift_per_metre throughout).
   double drift_learn_factor = 2, drift_min_per_metre = 0.025, drift_learn_distance = 10;
