@@ -24,8 +24,8 @@ struct CorrelativeOptions {
   // ±0.1 rad hold a few standard deviations of a typical per-scan odometry error (the Radish
   // logs' noisy odometry: 4 cm and 0.03 rad), and cost a fifth of the old ±0.25 m / ±0.35 rad
   // (measured: the same matches on the Radish and simulated logs, 40-60% less CPU).
-  double linear_window = 0.1;       // metres
-  double angular_window = 0.1;      // radians
+  double linear_window = 0.1;   // metres
+  double angular_window = 0.1;  // radians
   // Measured 2026-12-18: at 10 per square metre (10 % off at 0.1 m), local SLAM in the 2 m
   // corridors of a maze (maze512-4-0 at 0.5 m cells) lagged 0.02-0.09 m a scan behind the
   // odometry where the walls pin nothing along the corridor, and ten explorations mapped at
