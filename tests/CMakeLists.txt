@@ -75,4 +75,8 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME maps/from-movingai
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/from_movingai_test.py
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/from-movingai)
+  # SLAM in a maze's corridors (slam_maze_accuracy.sh): at most 0.03 m.
+  add_test(NAME slam/maze-accuracy
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slam_maze_accuracy.sh ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/bin ${CMAKE_CURRENT_BINARY_DIR}/slam-maze 0.03)
 endif()

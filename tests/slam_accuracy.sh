@@ -6,14 +6,16 @@
 # --max-range-prob 0.05 (5 % of echoes lost) it was 0.015 m while every lost echo cleared free
 # space through its wall; with such short runs taken for dropouts (dropout_run=3, the default
 # since the drift gate learns its rate), 0.0064 m.
-# Usage: [SLAM_OPTIONS=...] slam_accuracy.sh BIN_DIR WORLD_YAML WORK_DIR MAX_ATE [SIM_OPTIONS...]
+# SIM_START is the exploration's start pose (1,1,0 by default).
+# Usage: [SLAM_OPTIONS=...] [SIM_START=X,Y,THETA] slam_accuracy.sh BIN_DIR WORLD_YAML WORK_DIR
+#        MAX_ATE [SIM_OPTIONS...]
 set -euo pipefail
 bin=$1 world=$2 work=$3 max_ate=$4
 shift 4
 sim_options=("$@")
 [ ${#sim_options[@]} -gt 0 ] || sim_options=(--no-noise)
 mkdir -p "$work"
-"$bin/an-sim" explore "$world" --start 1,1,0 "${sim_options[@]}" -o "$work/exact.clf" \
+"$bin/an-sim" explore "$world" --start "${SIM_START:-1,1,0}" "${sim_options[@]}" -o "$work/exact.clf" \
   --truth "$work/exact-truth.csv" -q
 # shellcheck disable=SC2086  # SLAM_OPTIONS is a list of words
 "$bin/an-slam" "$work/exact.clf" -o "$work/map.yaml" --trajectory "$work/trajectory.csv" -q \
