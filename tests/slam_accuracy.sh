@@ -15,12 +15,12 @@ shift 4
 sim_options=("$@")
 [ ${#sim_options[@]} -gt 0 ] || sim_options=(--no-noise)
 mkdir -p "$work"
-"$bin/an-sim" explore "$world" --start "${SIM_START:-1,1,0}" "${sim_options[@]}" -o "$work/exact.clf" \
-  --truth "$work/exact-truth.csv" -q
+"$bin/an-sim" explore "$world" --start "${SIM_START:-1,1,0}" "${sim_options[@]}" -o "$work/explore.clf" \
+  --truth "$work/explore-truth.csv" -q
 # shellcheck disable=SC2086  # SLAM_OPTIONS is a list of words
-"$bin/an-slam" "$work/exact.clf" -o "$work/map.yaml" --trajectory "$work/trajectory.csv" -q \
+"$bin/an-slam" "$work/explore.clf" -o "$work/map.yaml" --trajectory "$work/trajectory.csv" -q \
   ${SLAM_OPTIONS:-}
-eval_line=$("$bin/an-eval" traj "$work/trajectory.csv" "$work/exact-truth.csv")
+eval_line=$("$bin/an-eval" traj "$work/trajectory.csv" "$work/explore-truth.csv")
 ate=$(grep -o 'ate_rmse=[0-9.]*' <<<"$eval_line" | cut -d= -f2)
 echo "ATE RMSE $ate m (at most $max_ate)"
 awk -v a="$ate" -v m="$max_ate" 'BEGIN { exit !(a != "" && a <= m) }'

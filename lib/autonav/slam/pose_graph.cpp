@@ -296,7 +296,7 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
     // closures of a map bent by more than drift_t between places already tied (options_).
     const bool gated = needs_verification || options_.drift_dense != 0;
     const core::Pose2 implied = core::Compose(s_global, core::Between(s.local_pose, fine.pose));
-    if (gated && !WithinDrift(node, submap, implied)) {
+    if (gated && !WithinDrift(node, submap, implied, distance)) {
       ++counts_.gated;
       counts_.search_seconds += SecondsSince(start);
       return;
@@ -325,7 +325,8 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
   counts_.search_seconds += SecondsSince(start);
 }
 
-bool PoseGraph::WithinDrift(int node, int submap, const core::Pose2& implied) const {
+bool PoseGraph::WithinDrift(int node, int submap, const core::Pose2& implied,
+                            double distance) const {
   const PoseGraphOptions& o = options_;
   if (o.drift_per_metre <= 0) return true;
   const core::Pose2 d = core::Between(nodes_[node].global, implied);
@@ -334,6 +335,7 @@ bool PoseGraph::WithinDrift(int node, int submap, const core::Pose2& implied) co
   // The way through the graph must be long enough to have drifted that far.
   const double needed = std::max((shift - o.drift_translation) / DriftRate(),
                                  (turn - o.drift_rotation) / o.drift_rotation_per_metre);
+  if (std::isfinite(distance)) return distance >= needed;
   return GraphDistance(node, submap, needed) >= needed;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -190,7 +191,10 @@ class PoseGraph {
   std::vector<double> GraphDistances(int source, double bound) const;
   // Whether a match that puts the node at `implied` (global) asks for no more correction of the
   // current estimate than drift along the graph could explain (PoseGraphOptions::drift_per_metre).
-  bool WithinDrift(int node, int submap, const core::Pose2& implied) const;
+  // `distance` is the pair's graph distance when the caller has it (the online search computed
+  // it for its window); infinity makes WithinDrift search the graph itself.
+  bool WithinDrift(int node, int submap, const core::Pose2& implied,
+                   double distance = std::numeric_limits<double>::infinity()) const;
   // The online search's window for a pair `distance` apart through the graph: no wider than the
   // correction WithinDrift lets a match ask for (a match beyond it would be refused anyway).
   BranchAndBoundOptions DriftWindow(double distance) const;
