@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <optional>
 
 #include "autonav/app/tool.h"
 #include "autonav/core/format.h"
@@ -29,6 +30,7 @@ struct Flags {
   sim::ExploreOptions explore;
   sim::FollowOptions follow;
   sim::CorruptOptions corrupt;
+  CLI::App* corrupt_app = nullptr;
 };
 
 // A progress line that rewrites itself, only when stderr is a terminal: "<t> s simulated, " and
@@ -121,10 +123,27 @@ ExitCode Follow(const autonav::app::Tool& tool, Flags& f) {
 
 ExitCode Corrupt(const autonav::app::Tool& tool, Flags& f) {
   sim::CorruptOptions& o = f.corrupt;
+  std::optional<autonav::grid::Map> world;
+  std::string scans = " (poses are noisy odometry only)";
+  if (!f.world.empty()) {
+    world.emplace(io::ReadMap(f.world, tool.max_cells()));
+    o.world = &*world;
+    const sim::LidarOptions& l = o.lidar;
+    scans = " world=" + f.world + " range_noise=" + FormatFixed(l.range_noise) +
+            " dropout=" + FormatFixed(l.dropout) +
+            " max_range_prob=" + FormatFixed(l.max_range_prob) +
+            " (poses are noisy odometry only; ranges simulated in the world)";
+  } else {
+    for (const char* flag : {"--range-noise", "--dropout", "--max-range-prob"}) {
+      if (f.corrupt_app->count(flag) > 0) {
+        throw autonav::core::UsageError(std::string(flag) +
+                                        " needs --world (the log's own ranges are kept otherwise)");
+      }
+    }
+  }
   io::CarmenLogInput in(f.log);
   io::CarmenLogReader reader(in.stream(), in.name());
-  o.header = "an-sim corrupt: source=" + in.name() + " " + f.corrupt_sim.Describe() +
-             " (poses are noisy odometry only)";
+  o.header = "an-sim corrupt: source=" + in.name() + " " + f.corrupt_sim.Describe() + scans;
   io::OutputFile out(f.output);
   io::CarmenLogWriter writer(out.stream(), "an-sim", 6);
   autonav::core::Trajectory truth;
@@ -138,8 +157,8 @@ ExitCode Corrupt(const autonav::app::Tool& tool, Flags& f) {
   sim::AddCorruptStats(r, &stats);
   tool.WriteStats(stats);
   tool.Info("corrupt: " + std::to_string(r.scans) + " scans along " + FormatFixed(r.length, 1) +
-            " m of reference, odometry ends " + FormatFixed(r.final_error, 3) + " m off -> " +
-            f.output);
+            " m of reference" + (world ? ", ranges simulated in " + f.world : std::string()) +
+            ", odometry ends " + FormatFixed(r.final_error, 3) + " m off -> " + f.output);
   return ExitCode::kSuccess;
 }
 
@@ -159,12 +178,15 @@ int main(int argc, char** argv) {
       "Simulate a differential-drive robot with a lidar in a world map and write what it sensed\n"
       "as a CARMEN log (FLASER and ODOM lines with odometry poses; the true poses go to --truth):\n"
       "explore the world, follow a plan, or corrupt the reference poses of a real log with noisy\n"
-      "odometry. Deterministic for a given --seed. `an-sim SUBCOMMAND --help` lists its options.",
+      "odometry (and, with --world, replay its trajectory in a known world). Deterministic for a\n"
+      "given --seed. `an-sim SUBCOMMAND --help` lists its options.",
       "  an-sim explore maps/environment-1.yaml --start 1,1,0 -o run.clf --truth truth.csv\n"
       "  an-sim explore maps/environment-1.yaml --start 1,1,0 --policy random-walk -o rw.clf\n"
       "  an-plan maps/environment-1.yaml --start 1,1 --goal 9,9 --inflate 0.3 -o - |\n"
       "    an-sim follow maps/environment-1.yaml - -o drive.clf --truth truth.csv\n"
-      "  an-sim corrupt ../shared/data/carmen/intel-corrected.log.gz -o noisy.clf --truth t.csv\n",
+      "  an-sim corrupt ../shared/data/carmen/intel-corrected.log.gz -o noisy.clf --truth t.csv\n"
+      "  an-slam intel-corrected.log.gz --poses intel-truth.csv -o world.yaml &&\n"
+      "    an-sim corrupt intel-corrected.log.gz --world world.yaml -o replay.clf --truth t.csv\n",
       "follow stopped short of the goal: a collision ahead, a stall or the time limit (the\n"
       "     message says where); the log of the drive up to there is written");
   CLI::App& app = tool.app();
@@ -188,7 +210,16 @@ int main(int argc, char** argv) {
 
   CLI::App* corrupt = Subcommand(app, "corrupt", "Replace a log's reference poses by odometry", f);
   corrupt->add_option("log", f.log, "CARMEN log (plain or .gz); - for stdin")->required();
+  corrupt->add_option(
+      "--world", f.world,
+      "World map YAML: replace every scan's ranges by ones simulated in it from "
+      "the scan's reference laser pose (its own beams and range), so that a real "
+      "trajectory has an exact truth in a known world (e.g. the map an-slam --poses "
+      "draws from the reference)");
   f.corrupt_sim.RegisterOdometry(corrupt, &f.corrupt.noise, &f.corrupt.seed, &f.corrupt.from_zero);
+  f.corrupt_sim.RegisterScanNoise(corrupt, &f.corrupt.lidar);
+  tool.AddMapLimit(corrupt);
+  f.corrupt_app = corrupt;
 
   return tool.Run(argc, argv, [&] {
     CLI::App* sub = explore->parsed() ? explore : follow->parsed() ? follow : corrupt;

@@ -309,6 +309,79 @@ TEST(CorruptTest, WithoutNoiseThePosesAreTheReference) {
   EXPECT_EQ(text.find("pippo"), std::string::npos);
 }
 
+// A 4 x 4 m room at 0.1 m whose walls are its outer ring of cells (inner faces at 0.1 and 3.9).
+grid::Map WalledRoom() {
+  grid::Map map(40, 40, 0.1, {0, 0});
+  for (int k = 0; k < 40; ++k) {
+    map.set(k, 0, grid::Cell::kOccupied);
+    map.set(k, 39, grid::Cell::kOccupied);
+    map.set(0, k, grid::Cell::kOccupied);
+    map.set(39, k, grid::Cell::kOccupied);
+  }
+  return map;
+}
+
+// Corrupts `log` (its poses are the reference) with `options` in the walled room; the scans out.
+std::vector<core::LaserScan> CorruptInRoom(CorruptOptions options, const std::string& log) {
+  const grid::Map room = WalledRoom();
+  options.world = &room;
+  std::istringstream in(log);
+  io::CarmenLogReader reader(in, "replay.log");
+  std::ostringstream out;
+  io::CarmenLogWriter writer(out, "an-sim", 6);
+  core::Trajectory truth;
+  Corrupt(options, reader, writer, &truth);
+  std::istringstream written(out.str());
+  io::CarmenLogReader back(written, "out");
+  io::CarmenMessage m;
+  std::vector<core::LaserScan> scans;
+  while (back.Next(&m)) {
+    if (m.kind == io::CarmenMessage::Kind::kLaser) scans.push_back(m.laser);
+  }
+  return scans;
+}
+
+// Three beams (-90°, 0°, +90°; FLASER's 3-beam layout) from (1.5, 2) heading 0, then heading 90°.
+const std::string kReplayLog =
+    "PARAM robot_front_laser_max 5\n"
+    "FLASER 3 9 9 9 1.5 2 0 1.5 2 0 1 host 1\n"
+    "FLASER 3 9 9 9 1.5 2 1.5707963267948966 1.5 2 1.5707963267948966 2 host 2\n";
+
+TEST(CorruptTest, WithAWorldTheRangesAreTheWorldsFromTheReferencePose) {
+  CorruptOptions options;
+  options.lidar.range_noise = 0;
+  const std::vector<core::LaserScan> scans = CorruptInRoom(options, kReplayLog);
+  ASSERT_EQ(scans.size(), 2u);
+  // Heading 0: the south wall 1.9 m away, the east wall 2.4 m, the north wall 1.9 m.
+  ASSERT_EQ(scans[0].ranges.size(), 3u);
+  EXPECT_NEAR(scans[0].ranges[0], 1.9, 1e-6);
+  EXPECT_NEAR(scans[0].ranges[1], 2.4, 1e-6);
+  EXPECT_NEAR(scans[0].ranges[2], 1.9, 1e-6);
+  // Heading 90°: east 2.4 m, north 1.9 m, west 1.4 m.
+  EXPECT_NEAR(scans[1].ranges[0], 2.4, 1e-6);
+  EXPECT_NEAR(scans[1].ranges[1], 1.9, 1e-6);
+  EXPECT_NEAR(scans[1].ranges[2], 1.4, 1e-6);
+}
+
+TEST(CorruptTest, WithAWorldTheLidarNoiseAndMissesApply) {
+  CorruptOptions options;
+  options.lidar.range_noise = 0.05;
+  const std::vector<core::LaserScan> noisy = CorruptInRoom(options, kReplayLog);
+  ASSERT_EQ(noisy.size(), 2u);
+  EXPECT_NE(noisy[0].ranges[1], 2.4);
+  EXPECT_NEAR(noisy[0].ranges[1], 2.4, 0.3);                                 // six sigma
+  EXPECT_EQ(CorruptInRoom(options, kReplayLog)[0].ranges, noisy[0].ranges);  // one seed, one noise
+  options.lidar.range_noise = 0;
+  options.lidar.max_range_prob = 1;  // every echo missed: every beam reads the log's range, 5 m
+  for (const core::LaserScan& scan : CorruptInRoom(options, kReplayLog))
+    for (double r : scan.ranges) EXPECT_EQ(r, 5);
+}
+
+TEST(CorruptTest, AReferencePoseInsideAWallOfTheWorldIsAnError) {
+  EXPECT_EQ(ErrorOf([] { CorruptInRoom({}, "FLASER 3 9 9 9 0.05 2 0 0.05 2 0 1 host 1\n"); }),
+            "replay.log:1: the reference laser pose 0.05,2 lies in a solid cell of the world");
+}
+
 TEST(CorruptTest, ALogWithoutPosesIsAnError) {
   std::istringstream in("PARAM a b\nRAWLASER1 0 -0.5 1 0.5 30 0.01 0 1 7 0 10.8 host 10.8\n");
   io::CarmenLogReader reader(in, "raw.log");

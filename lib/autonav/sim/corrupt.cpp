@@ -3,14 +3,39 @@
 
 #include <cmath>
 
+#include <optional>
+
 #include "autonav/core/error.h"
+#include "autonav/core/format.h"
 #include "autonav/sim/random.h"
+#include "autonav/sim/ray_caster.h"
 
 namespace autonav::sim {
 namespace {
 
-// The same stream as the simulator's odometry, so one seed means one noise in both.
+// The same streams as the simulator's lidar and odometry, so one seed means one noise in both.
+constexpr uint64_t kLidarStream = 1;
 constexpr uint64_t kOdometryStream = 2;
+
+// Replaces the ranges of `scan` by the world's, seen from its (reference) laser pose.
+void SimulateRanges(const RayCaster& caster, const Lidar& lidar, Random& rng,
+                    const io::CarmenLogReader& in, core::LaserScan* scan) {
+  const core::Pose2& laser = scan->laser_pose;
+  int i, j;
+  caster.map().WorldToCell(laser.position(), &i, &j);
+  if (caster.Blocked(i, j)) {
+    throw core::InputError(in.source(), in.line(),
+                           "the reference laser pose " + core::FormatFixed(laser.x) + "," +
+                               core::FormatFixed(laser.y) + " lies in a solid cell of the world");
+  }
+  for (size_t k = 0; k < scan->ranges.size(); ++k) {
+    const Lidar::Echo echo = lidar.SampleEcho(rng);
+    const double range =
+        caster.Cast(laser.position(), laser.theta + scan->BeamAngle(k), scan->max_range);
+    scan->ranges[k] = lidar.Measure(range, scan->max_range, echo, rng);
+  }
+  scan->accuracy = lidar.options().range_noise;
+}
 
 }  // namespace
 
@@ -19,6 +44,10 @@ CorruptResult Corrupt(const CorruptOptions& options, io::CarmenLogReader& in,
                       std::vector<core::Pose2>* readings) {
   options.noise.Validate();
   Random rng(Random::StreamSeed(options.seed, kOdometryStream));
+  Random lidar_rng(Random::StreamSeed(options.seed, kLidarStream));
+  std::optional<RayCaster> caster;
+  if (options.world) caster.emplace(*options.world, true);
+  const Lidar lidar(options.lidar);
   if (!options.header.empty()) out.Comment(options.header);
   CorruptResult result;
   io::CarmenMessage m;
@@ -59,6 +88,10 @@ CorruptResult Corrupt(const CorruptOptions& options, io::CarmenLogReader& in,
     }
     out.Odometry(reading);
     if (truth) truth->poses.push_back({scan.t, next.x, next.y, core::NormalizeAngle(next.theta)});
+    if (caster) {
+      SimulateRanges(*caster, lidar, lidar_rng, in, &scan);
+      result.simulated_beams += static_cast<long long>(scan.ranges.size());
+    }
     scan.robot_pose = odometry;
     scan.laser_pose = core::Compose(odometry, mount);
     out.Laser(scan);
@@ -84,6 +117,7 @@ void AddCorruptStats(const CorruptResult& r, core::Stats* stats) {
   stats->Set("dropped_odometry", r.dropped_odometry);
   stats->Set("dropped_true_poses", r.dropped_true_poses);
   stats->Set("skipped", r.skipped);
+  stats->Set("simulated_beams", r.simulated_beams);
   stats->Set("length", r.length);
   stats->Set("final_error", r.final_error);
 }

@@ -8,7 +8,9 @@
 #include "autonav/core/pose2.h"
 #include "autonav/core/stats.h"
 #include "autonav/core/trajectory.h"
+#include "autonav/grid/map.h"
 #include "autonav/io/carmen_log.h"
+#include "autonav/sim/lidar.h"
 #include "autonav/sim/odometry.h"
 
 namespace autonav::sim {
@@ -19,6 +21,13 @@ struct CorruptOptions {
   uint64_t seed = 1;
   bool from_zero = false;  // odometry starts at (0, 0, 0), not at the first reference pose
   std::string header;      // a comment for the log's first line
+  // When set, each scan's ranges are replaced by ones simulated in this world (occupied and
+  // unknown cells are solid) from the scan's reference laser pose, with the scan's own beam
+  // angles and maximum range and the noise of `lidar` (only its range_noise, dropout and
+  // max_range_prob are used): a real trajectory through a world whose every wall is known, so
+  // that an estimate can be judged against an exact truth on a real building's geometry.
+  const grid::Map* world = nullptr;
+  LidarOptions lidar;
 };
 
 struct CorruptResult {
@@ -28,6 +37,7 @@ struct CorruptResult {
   long long dropped_odometry = 0;    // ODOM messages of the input (derived from the reference)
   long long dropped_true_poses = 0;  // TRUEPOS messages (ground truth)
   long long skipped = 0;             // unknown messages
+  long long simulated_beams = 0;     // with a world: beams whose range was simulated
   double length = 0;                 // metres along the reference
   double final_error = 0;  // metres between the last odometry and reference positions, with the
                            // odometry frame put on the reference at the first scan
@@ -39,7 +49,8 @@ struct CorruptResult {
 // one ODOM line before each laser line, PARAM and RAWLASER1 lines copied, the input's ODOM and
 // TRUEPOS lines (they hold the reference) dropped. The reference pose at each scan goes to
 // `truth`; the sampled odometry readings, in order, to `readings` when given. Throws
-// core::InputError when the log has no laser message with a pose.
+// core::InputError when the log has no laser message with a pose, or (with a world) when a
+// reference laser pose lies in a solid cell of the world.
 CorruptResult Corrupt(const CorruptOptions& options, io::CarmenLogReader& in,
                       io::CarmenLogWriter& out, core::Trajectory* truth,
                       std::vector<core::Pose2>* readings = nullptr);

@@ -44,10 +44,10 @@ Lidar::Echo Lidar::SampleEcho(Random& rng) const {
   return Echo::kReturn;
 }
 
-double Lidar::Measure(double range, Echo echo, Random& rng) const {
+double Lidar::Measure(double range, double max_range, Echo echo, Random& rng) const {
   if (echo == Echo::kDropout) return 0;
-  if (echo == Echo::kMissed || range >= options_.max_range) return options_.max_range;
-  return std::clamp(range + rng.Normal(options_.range_noise), 0.0, options_.max_range);
+  if (echo == Echo::kMissed || range >= max_range) return max_range;
+  return std::clamp(range + rng.Normal(options_.range_noise), 0.0, max_range);
 }
 
 core::LaserScan Lidar::EmptyScan() const {

@@ -43,7 +43,12 @@ class Lidar {
   }
   // Draws whether the next beam returns; one uniform number per beam, whatever the outcome.
   Echo SampleEcho(Random& rng) const;
-  double Measure(double range, Echo echo, Random& rng) const;
+  double Measure(double range, Echo echo, Random& rng) const {
+    return Measure(range, options_.max_range, echo, rng);
+  }
+  // The same for a beam of another laser whose range is `max_range` (a real log's scans, which
+  // an-sim corrupt --world re-simulates with this laser's noise).
+  double Measure(double range, double max_range, Echo echo, Random& rng) const;
   // A scan with this laser's angles and range and no readings yet.
   core::LaserScan EmptyScan() const;
 

@@ -56,6 +56,18 @@ void ParseList(const std::string& text, const std::string& option, const std::st
   }
 }
 
+void AddScanNoiseFlags(CLI::App* app, LidarOptions* l) {
+  app->add_option("--range-noise", l->range_noise, "Range noise standard deviation, m")
+      ->capture_default_str()
+      ->check(AtLeast(0));
+  app->add_option("--dropout", l->dropout, "Probability a beam reads 0")
+      ->capture_default_str()
+      ->check(Within(0, 1));
+  app->add_option("--max-range-prob", l->max_range_prob, "Probability a beam misses its echo")
+      ->capture_default_str()
+      ->check(Within(0, 1));
+}
+
 }  // namespace
 
 core::Pose2 ParsePose(const std::string& text, const std::string& option) {
@@ -95,15 +107,7 @@ void SimFlags::Register(CLI::App* app, SimOptions* o) {
   app->add_option("--rate", l.rate, "Scans per second")->capture_default_str()->check(Above(0));
   app->add_option("--laser-offset", laser_offset_, "Laser pose on the robot X,Y,THETA (m, rad)")
       ->capture_default_str();
-  app->add_option("--range-noise", l.range_noise, "Range noise standard deviation, m")
-      ->capture_default_str()
-      ->check(AtLeast(0));
-  app->add_option("--dropout", l.dropout, "Probability a beam reads 0")
-      ->capture_default_str()
-      ->check(Within(0, 1));
-  app->add_option("--max-range-prob", l.max_range_prob, "Probability a beam misses its echo")
-      ->capture_default_str()
-      ->check(Within(0, 1));
+  AddScanNoiseFlags(app, &l);
   app->add_option("--odom-rate", o->odom_rate, "ODOM messages per second")
       ->capture_default_str()
       ->check(Above(0));
@@ -111,6 +115,11 @@ void SimFlags::Register(CLI::App* app, SimOptions* o) {
       ->capture_default_str()
       ->check(Above(0) & Within(0, 0.1));
   RegisterOdometry(app, &o->odometry, &o->seed, &o->odom_from_zero);
+}
+
+void SimFlags::RegisterScanNoise(CLI::App* app, LidarOptions* lidar) {
+  scan_noise_ = lidar;
+  AddScanNoiseFlags(app, lidar);
 }
 
 void SimFlags::RegisterOdometry(CLI::App* app, OdometryNoise* n, uint64_t* seed, bool* from_zero) {
@@ -157,6 +166,8 @@ void SimFlags::Finish() {
     if (no_noise_) sim_->NoiseOff();
   } else if (no_noise_) {
     *noise_ = OdometryNoise{0, 0, 0, 0, 0, 0, 0, noise_->step_trans, noise_->step_rot};
+    if (scan_noise_)
+      scan_noise_->range_noise = scan_noise_->dropout = scan_noise_->max_range_prob = 0;
   }
   noise_->Validate();
 }

@@ -24,6 +24,8 @@ class SimFlags {
   void Register(CLI::App* app, SimOptions* options);
   // Only the odometry noise, the origin and the seed (corrupt).
   void RegisterOdometry(CLI::App* app, OdometryNoise* noise, uint64_t* seed, bool* from_zero);
+  // The lidar's measurement noise alone (corrupt --world); --no-noise turns it off too.
+  void RegisterScanNoise(CLI::App* app, LidarOptions* lidar);
   // Parses the list flags into the options; core::UsageError when one is malformed.
   void Finish();
 
@@ -35,6 +37,7 @@ class SimFlags {
   void AddOdometryFlags(CLI::App* app);
 
   SimOptions* sim_ = nullptr;
+  LidarOptions* scan_noise_ = nullptr;
   OdometryNoise* noise_ = nullptr;
   uint64_t* seed_ = nullptr;
   bool* from_zero_ = nullptr;
