@@ -12,7 +12,8 @@ usage: bench/slam.py [OUT_DIR] [--data DIR] [--movingai DIR] [--reps 3] [--sim-s
 
 Beyond the shipped noisy logs, each NAME-corrected log is given fresh odometry noise with
 `an-sim corrupt` (seeds 2..N, the noise model of the shipped ones) and mapped once: accuracy on
-data the defaults were not chosen on.
+data the defaults were not chosen on. And each is replayed with `an-sim corrupt --world` in the
+map its reference poses draw (seeds 1..N): its own trajectory with an exact truth.
 The binaries (an-slam, an-eval, an-render, an-sim) come from PATH. Wall times are medians over
 --reps runs; times are CPU seconds, user + system (SLAM is deterministic, so the other figures are the same every run).
 """
@@ -94,6 +95,32 @@ def bench_corrupt(corrected, out, seed):
     return {"log": name, "cpu": cpu, "mem": mem, "slam": ev}
 
 
+def bench_replay(corrected, out, seed):
+    """A corrected Radish log's own trajectory replayed in the map its reference poses draw
+    (`an-sim corrupt --world`: every scan re-simulated from its reference pose, fresh noisy
+    odometry): the same building, path, timing and odometry noise as the real log, with an exact
+    truth. What an-slam reaches there bounds what the real scans leave to the reference."""
+    name = os.path.basename(corrected).split("-corrected")[0]
+    truth_in = os.path.join(os.path.dirname(corrected), name + "-truth.csv")
+    world = os.path.join(out, name + "-world.yaml")
+    if not os.path.exists(world):
+        run(["an-slam", corrected, "--poses", truth_in, "-o", world, "-q"])
+    stem = os.path.join(out, f"{name}-replay-s{seed}")
+    log, truth, yaml, traj = (stem + ext for ext in (".clf", "-truth.csv", ".yaml", ".csv"))
+    run(["an-sim", "corrupt", corrected, "--world", world, "--seed", str(seed), "--odom-origin",
+         "zero", "-o", log, "--truth", truth, "-q"])
+    cpu, mem = timed(["an-slam", log, "-o", yaml, "--trajectory", traj, "-q"])
+    ev = summary(run(["an-eval", "traj", traj, truth]).stdout)
+    odom = stem + "-odometry.csv"
+    odometry_csv(log, odom)
+    od = summary(run(["an-eval", "traj", odom, truth]).stdout)
+    mp = summary(run(["an-eval", "map", yaml, world, "--align", traj, truth]).stdout)
+    if seed == 1:
+        run(["an-render", yaml, "--trajectory", traj, "-o", stem + ".png", "-q"])
+    return {"log": f"{name}-replay-s{seed}", "cpu": cpu, "mem": mem, "slam": ev, "odometry": od,
+            "map": mp}
+
+
 # The simulated worlds: name, start pose, file prefix (environment-1 keeps the old names).
 SIM_WORLDS = [("environment-1", "1,1,0", "sim-"), ("environment-2", "2,10,0", "sim-env2-")]
 # Worlds no setting was chosen on, when the MovingAI data is there: name, map, cell size (m), crop
@@ -150,6 +177,11 @@ def main():
     corrupt = [bench_corrupt(c, a.out, s)
                for c in sorted(glob.glob(os.path.join(a.data, "*-corrected.log*")))
                for s in range(2, a.corrupt_seeds + 1)]
+    replays = [bench_replay(c, a.out, s)
+               for c in sorted(glob.glob(os.path.join(a.data, "*-corrected.log*")))
+               if os.path.exists(os.path.join(a.data, os.path.basename(c).split("-corrected")[0]
+                                              + "-truth.csv"))
+               for s in range(1, a.sim_seeds + 1)]
     sims = [bench_sim(a.out, w, start, prefix, s, a.reps) for w, start, prefix in SIM_WORLDS
             for s in range(1, a.sim_seeds + 1)]
     for w in HELD_OUT:
@@ -188,6 +220,18 @@ def main():
         s = r["slam"]
         md.append(f"| {r['log']} | {float(s['ate_rmse']):.4f} | {float(s['ate_max']):.4f} | "
                   f"{float(s['rpe_trans_median']):.4f} | {r['cpu']:.1f} | {r['mem']:.0f} |")
+    md += ["", "The corrected logs' own trajectories replayed in the maps their reference poses draw "
+           "(`an-slam LOG --poses TRUTH -o world.yaml; an-sim corrupt LOG --world world.yaml --seed S "
+           "--odom-origin zero`: each scan re-simulated from its reference pose with 1 cm range "
+           "noise, fresh noisy odometry; the truth is exact). Same building, path, scan times and "
+           "odometry noise as the real log; one run each:", "",
+           "| log | ATE RMSE (m) | ATE max (m) | RPE median (m) | odometry ATE RMSE (m) "
+           "| map F1 (1 cell) | CPU (s) | peak memory (MiB) |", "|" + " --- |" * 8]
+    for r in replays:
+        s, o, m = r["slam"], r["odometry"], r["map"]
+        md.append(f"| {r['log']} | {float(s['ate_rmse']):.4f} | {float(s['ate_max']):.4f} | "
+                  f"{float(s['rpe_trans_median']):.4f} | {float(o['ate_rmse']):.3f} | "
+                  f"{float(m['f1']):.3f} | {r['cpu']:.1f} | {r['mem']:.0f} |")
     md += ["", "Simulated explorations (an-sim explore, 5 Hz, 181 beams, 8 m; environment-1 from "
            "1,1,0, environment-2 from 2,10,0). Two worlds no setting was chosen on: 8room_000-33x33 is "
            "MovingAI's 8room_000 cropped to its top-left 33 x 33 cells at 1 m "
@@ -205,7 +249,7 @@ def main():
                   f"{r['duration'] / r['wall']:.1f} | {r['mem']:.0f} |")
     md += ["", "Commands: " + "; ".join(f"`{r['cmd']}`" for r in logs)]
     open(os.path.join(a.out, "slam.md"), "w").write("\n".join(md) + "\n")
-    json.dump({"logs": logs, "corrupt": corrupt, "sim": sims}, open(os.path.join(a.out, "slam.json"), "w"), indent=1)
+    json.dump({"logs": logs, "corrupt": corrupt, "replay": replays, "sim": sims}, open(os.path.join(a.out, "slam.json"), "w"), indent=1)
     print("\n".join(md))
 
 
