@@ -98,8 +98,12 @@ struct PoseGraphOptions {
   // more than drift_translation on the simulated ones, while the look-alike-room closures that
   // fold environment-2 asked 3.4-4.9 %/m. One fixed rate cannot tell those apart in both; a rate
   // learned from the log's own closures can. drift_learn_factor = 0 turns learning off
-  // (drift_per_metre throughout).
-  double drift_learn_factor = 2, drift_min_per_metre = 0.025, drift_learn_distance = 10;
+  // (drift_per_metre throughout). The floor is what a log's first long loop gets, before any
+  // closure has shown a rate: at 2.5 %/m two of 16 fresh ACES seeds (13 and 14 of 9-24) were
+  // refused the closure that brings the robot back to its start, and ended 1.2 / 1.1 m off; at
+  // 3.5 %/m they map at 0.13 / 0.08 m and the other 22 ACES seeds, the Intel logs, environment-2
+  // (11 explorations), the 8room, maze and random worlds are unchanged (docs/slam.md).
+  double drift_learn_factor = 2, drift_min_per_metre = 0.035, drift_learn_distance = 10;
   double drift_rotation = 0.1, drift_rotation_per_metre = 0.01;  // rad, rad/m
   // The gate on the dense pass too (1), or on the online search only (0). Measured 2026-12-17:
   // on an ACES log with fresh odometry noise (seed 2) the dense pass's gate refused 29 true
