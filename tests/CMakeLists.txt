@@ -79,4 +79,8 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME slam/maze-accuracy
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slam_maze_accuracy.sh ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR}/bin ${CMAKE_CURRENT_BINARY_DIR}/slam-maze 0.03)
+  # SLAM on 200 real Intel scans replayed with an exact truth (slam_replay_accuracy.sh): 0.02 m.
+  add_test(NAME slam/replay-accuracy
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slam_replay_accuracy.sh ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/bin ${CMAKE_CURRENT_BINARY_DIR}/slam-replay 0.02)
 endif()
