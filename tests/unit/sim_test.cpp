@@ -508,5 +508,26 @@ TEST(ParamFileTest, SetsWhatTheCommandLineDidNotGive) {
             path + ":1: --rate: must be a number > 0, got '-5'");
 }
 
+TEST(CorruptFlagsTest, NoNoiseAlsoSilencesTheReplayedScans) {
+  CLI::App app;
+  CorruptOptions o;
+  SimFlags flags;
+  flags.RegisterOdometry(&app, &o.noise, &o.seed, &o.from_zero);
+  flags.RegisterScanNoise(&app, &o.lidar);
+  const char* argv[] = {"an-sim", "--range-noise", "0.03", "--dropout", "0.1"};
+  app.parse(5, argv);
+  flags.Finish();
+  EXPECT_DOUBLE_EQ(o.lidar.range_noise, 0.03);
+  EXPECT_DOUBLE_EQ(o.lidar.dropout, 0.1);
+  EXPECT_DOUBLE_EQ(o.noise.alpha1, 0.05);
+  const char* quiet[] = {"an-sim", "--range-noise", "0.03", "--dropout", "0.1", "--no-noise"};
+  app.parse(6, quiet);
+  flags.Finish();
+  EXPECT_EQ(o.lidar.range_noise, 0);
+  EXPECT_EQ(o.lidar.dropout, 0);
+  EXPECT_EQ(o.lidar.max_range_prob, 0);
+  EXPECT_TRUE(o.noise.Exact());
+}
+
 }  // namespace
 }  // namespace autonav::sim

@@ -2,7 +2,6 @@
 #include "autonav/sim/corrupt.h"
 
 #include <cmath>
-
 #include <optional>
 
 #include "autonav/core/error.h"
