@@ -409,9 +409,9 @@ TEST(PoseGraph, ANodeCountsTowardsLoopSearchesByItsNovelty) {
 }
 
 // `count` nodes 1 m apart along x, with no echoes (nothing to match).
-void AddStraightRun(PoseGraph* graph, ActiveSubmaps* submaps, int count) {
+void AddStraightRun(PoseGraph* graph, ActiveSubmaps* submaps, int count, double step = 1) {
   for (int k = 0; k < count; ++k) {
-    const Pose2 pose{static_cast<double>(k), 0, 0};
+    const Pose2 pose{step * k, 0, 0};
     graph->AddNode(k, pose, {}, submaps->Insert({pose.position(), {}, {}}));
     graph->SubmapsFinished(submaps->just_finished());
   }
@@ -425,6 +425,7 @@ TEST(PoseGraph, LearnsTheDriftRateItAllowsFromVerifiedClosures) {
   options.drift_per_metre = 0.05;
   options.drift_learn_factor = 2;
   options.drift_min_per_metre = 0.02;
+  options.drift_sparse_step = 0;  // nodes 1 m apart are a sparse log: the test below
   PoseGraph graph(options, submaps);
   AddStraightRun(&graph, &submaps, 10);
   // No closure yet: the floor, 0.3 + 0.02 · 50 m.
@@ -453,6 +454,32 @@ TEST(PoseGraph, LearnsTheDriftRateItAllowsFromVerifiedClosures) {
   EXPECT_NEAR(graph.DriftRate(), 0.05, 1e-12);
   // 0.6 m now needs (0.6 - 0.3) / 0.05 = 6 m of graph, and there are 7.5.
   EXPECT_TRUE(graph.WithinDrift(9, 0, core::Compose(here, {0.6, 0, 0})));
+}
+
+TEST(PoseGraph, ASparseLogGetsTheSparseDriftRateBeforeAnyClosure) {
+  RangeInserter inserter(0.55, 0.49);
+  ActiveSubmaps submaps(2, 0.05, inserter);
+  PoseGraphOptions options;
+  options.drift_min_per_metre = 0.035;
+  options.drift_sparse_step = 0.3;
+  options.drift_sparse_per_metre = 0.06;
+  PoseGraph dense(options, submaps);
+  AddStraightRun(&dense, &submaps, 20, 0.1);  // 0.1 m a node: a 5 Hz log
+  EXPECT_NEAR(dense.DriftRate(), 0.035, 1e-12);
+  ActiveSubmaps sparse_submaps(2, 0.05, inserter);
+  PoseGraph sparse(options, sparse_submaps);
+  AddStraightRun(&sparse, &sparse_submaps, 20, 0.7);  // 0.7 m a node: a Radish log
+  EXPECT_NEAR(sparse.DriftRate(), 0.06, 1e-12);
+  // 1.2 m of correction from node 19 to submap 0 (12.25 m of graph: node 19 at 13.3 m, submap 0
+  // centred on its nodes 0-3): (1.2 - 0.3) / 0.06 = 15 m needed, too far; 0.9 m needs 10 m.
+  const Pose2 here = sparse.nodes()[19].global;
+  EXPECT_FALSE(sparse.WithinDrift(19, 0, core::Compose(here, {1.2, 0, 0})));
+  EXPECT_TRUE(sparse.WithinDrift(19, 0, core::Compose(here, {0.9, 0, 0})));
+  EXPECT_NEAR(sparse.GraphDistance(19, 0, std::numeric_limits<double>::infinity()), 12.25, 1e-9);
+  options.drift_learn_factor = 0;  // no learning: drift_per_metre throughout, sparse or not
+  PoseGraph fixed(options, sparse_submaps);
+  AddStraightRun(&fixed, &sparse_submaps, 20, 0.7);
+  EXPECT_NEAR(fixed.DriftRate(), options.drift_per_metre, 1e-12);
 }
 
 TEST(PoseGraph, GatesALoopClosureThatAsksForMoreCorrectionThanDriftAlongTheGraph) {

@@ -215,6 +215,9 @@ BranchAndBoundOptions PoseGraph::DriftWindow(double distance) const {
 
 double PoseGraph::DriftRate() const {
   if (options_.drift_learn_factor <= 0) return options_.drift_per_metre;
+  if (options_.drift_sparse_step > 0 && travel_.size() > 1 &&
+      travel_.back() >= options_.drift_sparse_step * static_cast<double>(travel_.size() - 1))
+    return options_.drift_sparse_per_metre;
   return std::min(options_.drift_per_metre, std::max(options_.drift_min_per_metre,
                                                      options_.drift_learn_factor * learned_drift_));
 }

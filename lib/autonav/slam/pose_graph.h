@@ -104,6 +104,14 @@ struct PoseGraphOptions {
   // 3.5 %/m they map at 0.13 / 0.08 m and the other 22 ACES seeds, the Intel logs, environment-2
   // (11 explorations), the 8room, maze and random worlds are unchanged (docs/slam.md).
   double drift_learn_factor = 2, drift_min_per_metre = 0.035, drift_learn_distance = 10;
+  // A sparse log (at least drift_sparse_step metres of travel per node on average so far, as the
+  // Radish logs' 0.5-0.7 m) gets drift_sparse_per_metre instead of the learned rate: its local
+  // SLAM drifts faster, and its first long loop comes before any closure can show that. Measured
+  // 2026-12-18: ACES seed 29 of 40 fresh odometry seeds needs 5-6 %/m there (2.10 m off with the
+  // learned gate); a fixed 6 %/m maps all 40 ACES and 12 Intel seeds as well or better, while the
+  // simulated 5 Hz logs (0.03-0.1 m per node), whose look-alike closures ask 3.4-4.9 %/m, keep
+  // the learned gate. drift_sparse_step = 0 turns this off.
+  double drift_sparse_step = 0.3, drift_sparse_per_metre = 0.06;
   double drift_rotation = 0.1, drift_rotation_per_metre = 0.01;  // rad, rad/m
   // The gate on the dense pass too (1), or on the online search only (0). Measured 2026-12-17:
   // on an ACES log with fresh odometry noise (seed 2) the dense pass's gate refused 29 true
