@@ -102,7 +102,9 @@ struct PoseGraphOptions {
   // closure has shown a rate: at 2.5 %/m two of 16 fresh ACES seeds (13 and 14 of 9-24) were
   // refused the closure that brings the robot back to its start, and ended 1.2 / 1.1 m off; at
   // 3.5 %/m they map at 0.13 / 0.08 m and the other 22 ACES seeds, the Intel logs, environment-2
-  // (11 explorations), the 8room, maze and random worlds are unchanged (docs/slam.md).
+  // (11 explorations), the 8room, maze and random worlds are unchanged (docs/slam.md). Since the
+  // sparse-log rule below, the Radish logs get drift_sparse_per_metre instead, so the floor now
+  // serves the dense (5 Hz) logs, where 2.5 and 3.5 %/m map alike.
   double drift_learn_factor = 2, drift_min_per_metre = 0.035, drift_learn_distance = 10;
   // A sparse log (at least drift_sparse_step metres of travel per node on average so far, as the
   // Radish logs' 0.5-0.7 m) gets drift_sparse_per_metre instead of the learned rate: its local
