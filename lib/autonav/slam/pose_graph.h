@@ -107,7 +107,7 @@ struct PoseGraphOptions {
   // serves the dense (5 Hz) logs, where 2.5 and 3.5 %/m map alike.
   double drift_learn_factor = 2, drift_min_per_metre = 0.035, drift_learn_distance = 10;
   // A sparse log (at least drift_sparse_step metres of travel per node on average so far, as the
-  // Radish logs' 0.5-0.7 m) gets drift_sparse_per_metre instead of the learned rate: its local
+  // Radish logs' 0.55-0.75 m) gets drift_sparse_per_metre instead of the learned rate: its local
   // SLAM drifts faster, and its first long loop comes before any closure can show that. Measured
   // 2026-12-18: ACES seed 29 of 40 fresh odometry seeds needs 5-6 %/m there (2.10 m off with the
   // learned gate); a fixed 6 %/m maps all 40 ACES and 12 Intel seeds as well or better, while the
