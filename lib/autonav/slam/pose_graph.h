@@ -111,7 +111,7 @@ struct PoseGraphOptions {
   // SLAM drifts faster, and its first long loop comes before any closure can show that. Measured
   // 2026-12-18: ACES seed 29 of 40 fresh odometry seeds needs 5-6 %/m there (2.10 m off with the
   // learned gate); a fixed 6 %/m maps all 40 ACES and 12 Intel seeds as well or better, while the
-  // simulated 5 Hz logs (0.03-0.1 m per node), whose look-alike closures ask 3.4-4.9 %/m, keep
+  // simulated 5 Hz logs (0.07-0.09 m per node), whose look-alike closures ask 3.4-4.9 %/m, keep
   // the learned gate. drift_sparse_step = 0 turns this off.
   double drift_sparse_step = 0.3, drift_sparse_per_metre = 0.06;
   double drift_rotation = 0.1, drift_rotation_per_metre = 0.01;  // rad, rad/m
