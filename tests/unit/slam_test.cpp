@@ -409,25 +409,31 @@ TEST(PoseGraph, ANodeCountsTowardsLoopSearchesByItsNovelty) {
 }
 
 // `count` nodes 1 m apart along x, with no echoes (nothing to match).
-void AddStraightRun(PoseGraph* graph, ActiveSubmaps* submaps, int count, double step = 1) {
-  for (int k = 0; k < count; ++k) {
-    const Pose2 pose{step * k, 0, 0};
-    graph->AddNode(k, pose, {}, submaps->Insert({pose.position(), {}, {}}));
-    graph->SubmapsFinished(submaps->just_finished());
+// A pose graph of `count` nodes `step` metres apart along x, with no echoes (nothing to match),
+// and a submap every 2 nodes, each finished at 4.
+struct StraightRun {
+  StraightRun(const PoseGraphOptions& options, int count, double step = 1)
+      : graph(options, submaps) {
+    for (int k = 0; k < count; ++k) {
+      const Pose2 pose{step * k, 0, 0};
+      graph.AddNode(k, pose, {}, submaps.Insert({pose.position(), {}, {}}));
+      graph.SubmapsFinished(submaps.just_finished());
+    }
   }
-}
+  RangeInserter inserter{0.55, 0.49};
+  ActiveSubmaps submaps{2, 0.05, inserter};
+  PoseGraph graph;
+};
 
 TEST(PoseGraph, LearnsTheDriftRateItAllowsFromVerifiedClosures) {
-  RangeInserter inserter(0.55, 0.49);
-  ActiveSubmaps submaps(2, 0.05, inserter);
   PoseGraphOptions options;
   options.drift_translation = 0.3;
   options.drift_per_metre = 0.05;
   options.drift_learn_factor = 2;
   options.drift_min_per_metre = 0.02;
   options.drift_sparse_step = 0;  // nodes 1 m apart are a sparse log: the test below
-  PoseGraph graph(options, submaps);
-  AddStraightRun(&graph, &submaps, 10);
+  StraightRun run(options, 10);
+  PoseGraph& graph = run.graph;
   // No closure yet: the floor, 0.3 + 0.02 · 50 m.
   EXPECT_NEAR(graph.DriftRate(), 0.02, 1e-12);
   EXPECT_NEAR(graph.DriftWindow(50).linear_window, 1.3, 1e-12);
@@ -457,18 +463,13 @@ TEST(PoseGraph, LearnsTheDriftRateItAllowsFromVerifiedClosures) {
 }
 
 TEST(PoseGraph, ASparseLogGetsTheSparseDriftRateBeforeAnyClosure) {
-  RangeInserter inserter(0.55, 0.49);
-  ActiveSubmaps submaps(2, 0.05, inserter);
   PoseGraphOptions options;
   options.drift_min_per_metre = 0.035;
   options.drift_sparse_step = 0.3;
   options.drift_sparse_per_metre = 0.06;
-  PoseGraph dense(options, submaps);
-  AddStraightRun(&dense, &submaps, 20, 0.1);  // 0.1 m a node: a 5 Hz log
-  EXPECT_NEAR(dense.DriftRate(), 0.035, 1e-12);
-  ActiveSubmaps sparse_submaps(2, 0.05, inserter);
-  PoseGraph sparse(options, sparse_submaps);
-  AddStraightRun(&sparse, &sparse_submaps, 20, 0.7);  // 0.7 m a node: a Radish log
+  EXPECT_NEAR(StraightRun(options, 20, 0.1).graph.DriftRate(), 0.035, 1e-12);  // a 5 Hz log
+  StraightRun run(options, 20, 0.7);  // 0.7 m a node: a Radish log
+  const PoseGraph& sparse = run.graph;
   EXPECT_NEAR(sparse.DriftRate(), 0.06, 1e-12);
   // 1.2 m of correction from node 19 to submap 0 (12.25 m of graph: node 19 at 13.3 m, submap 0
   // centred on its nodes 0-3): (1.2 - 0.3) / 0.06 = 15 m needed, too far; 0.9 m needs 10 m.
@@ -477,21 +478,17 @@ TEST(PoseGraph, ASparseLogGetsTheSparseDriftRateBeforeAnyClosure) {
   EXPECT_TRUE(sparse.WithinDrift(19, 0, core::Compose(here, {0.9, 0, 0})));
   EXPECT_NEAR(sparse.GraphDistance(19, 0, std::numeric_limits<double>::infinity()), 12.25, 1e-9);
   options.drift_learn_factor = 0;  // no learning: drift_per_metre throughout, sparse or not
-  PoseGraph fixed(options, sparse_submaps);
-  AddStraightRun(&fixed, &sparse_submaps, 20, 0.7);
-  EXPECT_NEAR(fixed.DriftRate(), options.drift_per_metre, 1e-12);
+  EXPECT_NEAR(StraightRun(options, 20, 0.7).graph.DriftRate(), options.drift_per_metre, 1e-12);
 }
 
 TEST(PoseGraph, GatesALoopClosureThatAsksForMoreCorrectionThanDriftAlongTheGraph) {
-  RangeInserter inserter(0.55, 0.49);
-  ActiveSubmaps submaps(2, 0.05, inserter);  // a submap every 2 nodes, each finished at 4
   PoseGraphOptions options;
   options.drift_translation = 0.3;
   options.drift_per_metre = 0.05;
   options.drift_learn_factor = 0;  // the fixed rate (the learned one: the test below)
-  PoseGraph graph(options, submaps);
-  // 40 nodes 1 m apart along x, with no echoes (nothing to match).
-  AddStraightRun(&graph, &submaps, 40);
+  StraightRun run(options, 40);    // 40 nodes 1 m apart
+  PoseGraph& graph = run.graph;
+  const ActiveSubmaps& submaps = run.submaps;
   const int last = 39;
   // Submap 0 holds nodes 0..3: it sits 1.5 m along the trajectory, 37.5 m from the last node.
   const double inf = std::numeric_limits<double>::infinity();
