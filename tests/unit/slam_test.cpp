@@ -12,6 +12,7 @@
 #include "autonav/io/scan_log.h"
 #include "autonav/slam/branch_and_bound_matcher.h"
 #include "autonav/slam/correlative_matcher.h"
+#include "autonav/slam/known_poses.h"
 #include "autonav/slam/pose_graph.h"
 #include "autonav/slam/pose_graph_optimizer.h"
 #include "autonav/slam/probability_grid.h"
@@ -571,6 +572,21 @@ TEST(Slam, AnInjectedFalseLoopClosureIsRemovedAndTheMapKept) {
     EXPECT_NEAR(graph.nodes()[k].global.x, before[k].global.x, 0.01) << k;
     EXPECT_NEAR(graph.nodes()[k].global.y, before[k].global.y, 0.01) << k;
   }
+}
+
+TEST(KnownPoses, ScansWithOneTimeForAllTakeThePosesInSequence) {
+  // Some Radish logs carry the same time (0) on every scan: the known poses must still be taken
+  // in order, not all the first one.
+  const std::string log = std::string(AUTONAV_TEST_DATA) + "/carmen/intel-head.log";
+  std::vector<core::LaserScan> scans = io::ReadScanLog(log).scans;
+  core::Trajectory known;
+  for (size_t k = 0; k < scans.size(); ++k) {
+    scans[k].t = 0;
+    known.poses.push_back({0, 1.0 * k, 0, 0});
+  }
+  PosedScans posed = PairWithKnownPoses(scans, known, 0.05, SlamOptions{});
+  ASSERT_EQ(posed.poses.size(), scans.size());
+  for (size_t k = 0; k < scans.size(); ++k) EXPECT_DOUBLE_EQ(posed.poses[k].x, 1.0 * k) << k;
 }
 
 TEST(SlamParams, RejectsUnknownNamesAndBadValues) {

@@ -4,19 +4,16 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <numeric>
-#include <tuple>
 
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
+#include "autonav/core/time_match.h"
 #include "autonav/eval/se2_alignment.h"
 
 namespace autonav::eval {
 namespace {
 
 constexpr double kDeg = 180 / std::numbers::pi;
-// Slack on --max-dt so that times written in decimal compare as the user reads them.
-constexpr double kTimeSlack = 1e-9;
 
 core::Pose2 PoseOf(const core::TimedPose& p) { return {p.x, p.y, p.theta}; }
 
@@ -77,34 +74,13 @@ void TrajectoryEvalOptions::Validate() const {
 
 std::vector<MatchedPair> MatchByTime(const core::Trajectory& estimate,
                                      const core::Trajectory& truth, double max_dt) {
-  // Times may step back (real logs' timestamps do), so the truth is searched through an index
-  // sorted by time; equal times keep their file order.
-  const auto& tp = truth.poses;
-  std::vector<int> order(tp.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return tp[a].t < tp[b].t; });
-  const double window = max_dt + kTimeSlack;
+  std::vector<double> times;
+  times.reserve(estimate.poses.size());
+  for (const core::TimedPose& p : estimate.poses) times.push_back(p.t);
+  const std::vector<int> match = core::MatchTimes(times, truth.poses, max_dt);
   std::vector<MatchedPair> pairs;
-  int expected = 0;  // the truth index after the previous match
-  for (size_t k = 0; k < estimate.poses.size(); ++k) {
-    const double t = estimate.poses[k].t;
-    auto it = std::lower_bound(order.begin(), order.end(), t - window,
-                               [&](int j, double v) { return tp[j].t < v; });
-    int best = -1;
-    std::tuple<double, int, int> best_key;
-    for (; it != order.end() && tp[*it].t <= t + window; ++it) {
-      // Nearest in time; on a tie the one nearest the sequence position, then the first.
-      std::tuple<double, int, int> key{std::fabs(tp[*it].t - t), std::abs(*it - expected), *it};
-      if (best < 0 || key < best_key) {
-        best = *it;
-        best_key = key;
-      }
-    }
-    if (best >= 0) {
-      pairs.push_back({static_cast<int>(k), best});
-      expected = best + 1;
-    }
-  }
+  for (size_t k = 0; k < match.size(); ++k)
+    if (match[k] >= 0) pairs.push_back({static_cast<int>(k), match[k]});
   return pairs;
 }
 

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/slam/known_poses.h"
 
-#include <algorithm>
-#include <cmath>
+#include "autonav/core/time_match.h"
 
 namespace autonav::slam {
 
@@ -10,21 +9,19 @@ PosedScans PairWithKnownPoses(const std::vector<core::LaserScan>& scans,
                               const core::Trajectory& trajectory, double max_dt,
                               const SlamOptions& options) {
   PosedScans out;
-  // Nearest in time, whatever the file order (real logs' timestamps step back now and then).
-  std::vector<core::TimedPose> poses = trajectory.poses;
-  std::stable_sort(poses.begin(), poses.end(),
-                   [](const core::TimedPose& a, const core::TimedPose& b) { return a.t < b.t; });
-  for (const core::LaserScan& scan : scans) {
-    auto it = std::lower_bound(poses.begin(), poses.end(), scan.t,
-                               [](const core::TimedPose& p, double t) { return p.t < t; });
-    const core::TimedPose* best = nullptr;
-    if (it != poses.end()) best = &*it;
-    if (it != poses.begin() && (best == nullptr || scan.t - (it - 1)->t < best->t - scan.t))
-      best = &*(it - 1);
-    if (best == nullptr || std::abs(best->t - scan.t) > max_dt) {
+  // Nearest in time, whatever the order; on equal times in sequence (some Radish logs carry one
+  // time for all their scans).
+  std::vector<double> times;
+  times.reserve(scans.size());
+  for (const core::LaserScan& scan : scans) times.push_back(scan.t);
+  const std::vector<int> match = core::MatchTimes(times, trajectory.poses, max_dt);
+  for (size_t k = 0; k < scans.size(); ++k) {
+    const core::LaserScan& scan = scans[k];
+    if (match[k] < 0) {
       ++out.unmatched;
       continue;
     }
+    const core::TimedPose* best = &trajectory.poses[match[k]];
     RangeData data = ScanToRangeData(scan, options.range);
     data.returns = VoxelFilter(data.returns, options.voxel_size);
     out.data.push_back(std::move(data));
