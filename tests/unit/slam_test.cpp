@@ -386,7 +386,7 @@ TEST(PoseGraphOptimizer, HuberExposesAFalseLoopClosure) {
 
 TEST(PoseGraph, ANodeCountsTowardsLoopSearchesByItsNovelty) {
   RangeInserter inserter(0.55, 0.49);
-  ActiveSubmaps submaps(10, 0.05, inserter);
+  ActiveSubmaps submaps(10, 0.05, 0.05, inserter);
   PoseGraphOptions options;
   options.novelty_distance = 0.5;
   options.novelty_angle = 0.35;
@@ -421,7 +421,7 @@ struct StraightRun {
     }
   }
   RangeInserter inserter{0.55, 0.49};
-  ActiveSubmaps submaps{2, 0.05, inserter};
+  ActiveSubmaps submaps{2, 0.05, 0.05, inserter};
   PoseGraph graph;
 };
 

@@ -15,8 +15,13 @@ double AngularSearchStep(const std::vector<core::Vec2>& points, double resolutio
   return std::max(step, min_step);
 }
 
-ScanMatch MatchCorrelative(const ProbabilityGrid& grid, const std::vector<core::Vec2>& points,
-                           const core::Pose2& prior, const CorrelativeOptions& options) {
+namespace {
+
+// The search of MatchCorrelative over any per-cell score in [0, 1] (`value(i, j)`), on the cells of
+// `grid`.
+template <typename Value>
+ScanMatch Search(const ProbabilityGrid& grid, const std::vector<core::Vec2>& points,
+                 const core::Pose2& prior, const CorrelativeOptions& options, Value&& value) {
   ScanMatch best{prior, 0};
   if (points.empty()) return best;
   const double res = grid.resolution();
@@ -36,7 +41,7 @@ ScanMatch MatchCorrelative(const ProbabilityGrid& grid, const std::vector<core::
     for (int dy = -cells; dy <= cells; ++dy) {
       for (int dx = -cells; dx <= cells; ++dx) {
         double sum = 0;
-        for (size_t k = 0; k < points.size(); ++k) sum += grid.Probability(ci[k] + dx, cj[k] + dy);
+        for (size_t k = 0; k < points.size(); ++k) sum += value(ci[k] + dx, cj[k] + dy);
         sums[static_cast<size_t>(dy + cells) * side + dx + cells] = sum;
       }
     }
@@ -56,6 +61,21 @@ ScanMatch MatchCorrelative(const ProbabilityGrid& grid, const std::vector<core::
     }
   }
   return best;
+}
+
+}  // namespace
+
+ScanMatch MatchCorrelative(const ProbabilityGrid& grid, const std::vector<core::Vec2>& points,
+                           const core::Pose2& prior, const CorrelativeOptions& options) {
+  return Search(grid, points, prior, options,
+                [&](int i, int j) { return static_cast<double>(grid.Probability(i, j)); });
+}
+
+ScanMatch MatchCorrelative(const ProbabilityGrid& grid, const LikelihoodField& field,
+                           const std::vector<core::Vec2>& points, const core::Pose2& prior,
+                           const CorrelativeOptions& options) {
+  return Search(grid, points, prior, options,
+                [&](int i, int j) { return field.Value(i, j) * (1.0 / 255); });
 }
 
 }  // namespace autonav::slam

@@ -5,6 +5,7 @@
 
 #include "autonav/core/geometry.h"
 #include "autonav/core/pose2.h"
+#include "autonav/slam/likelihood_field.h"
 #include "autonav/slam/probability_grid.h"
 
 namespace autonav::slam {
@@ -43,5 +44,10 @@ double AngularSearchStep(const std::vector<core::Vec2>& points, double resolutio
 // `points` in the robot frame; `prior` the robot's pose in the grid's frame.
 ScanMatch MatchCorrelative(const ProbabilityGrid& grid, const std::vector<core::Vec2>& points,
                            const core::Pose2& prior, const CorrelativeOptions& options);
+// The same search scored on a likelihood field that follows `grid` (its cells); the score is then
+// the field's mean under the points, in [0, 1].
+ScanMatch MatchCorrelative(const ProbabilityGrid& grid, const LikelihoodField& field,
+                           const std::vector<core::Vec2>& points, const core::Pose2& prior,
+                           const CorrelativeOptions& options);
 
 }  // namespace autonav::slam

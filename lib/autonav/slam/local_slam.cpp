@@ -13,7 +13,7 @@ using core::SecondsSince;
 LocalSlam::LocalSlam(const LocalSlamOptions& options)
     : options_(options),
       inserter_(options.hit_probability, options.miss_probability, options.miss_margin),
-      submaps_(options.scans_per_submap, options.resolution, inserter_) {}
+      submaps_(options.scans_per_submap, options.resolution, options.field_sigma, inserter_) {}
 
 core::Pose2 LocalSlam::Match(const core::Pose2& prediction, const core::Pose2& motion,
                              const std::vector<core::Vec2>& points, LocalResult* result) {
@@ -24,12 +24,16 @@ core::Pose2 LocalSlam::Match(const core::Pose2& prediction, const core::Pose2& m
   csm.angular_window =
       std::min(options_.max_angular_window,
                csm.angular_window + options_.window_growth_angular * std::abs(motion.theta));
-  const ProbabilityGrid& grid = submaps_.matching()->grid;
-  ScanMatch coarse = MatchCorrelative(grid, points, prediction, csm);
-  // As Cartographer: start from the correlative match, pull towards the odometry prediction.
-  Refinement fine = RefineScanPose(grid, points, coarse.pose, prediction, options_.refine);
-  if (options_.surface != 0)
-    PolishGridMatch(submaps_.matching()->surface, points, options_.surface_refine, &fine);
+  const Submap& submap = *submaps_.matching();
+  ScanMatch coarse = MatchCorrelative(submap.grid, *submap.field, points, prediction, csm);
+  Refinement fine{coarse.pose};
+  if (options_.surface != 0) {
+    PolishGridMatch(submap.surface, points, options_.surface_refine, &fine);
+    const core::Pose2 moved = core::Between(coarse.pose, fine.pose);
+    if (std::hypot(moved.x, moved.y) > options_.polish_max_shift ||
+        std::abs(moved.theta) > options_.polish_max_turn)
+      fine.pose = coarse.pose;
+  }
   result->score = coarse.score;
   result->matched = true;
   return fine.pose;

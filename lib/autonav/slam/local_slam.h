@@ -30,15 +30,22 @@ struct LocalSlamOptions {
   double hit_probability = 0.75;
   double miss_probability = 0.4;
   double miss_margin = 0;  // m: see RangeInserter (off: no net gain measured)
-  CorrelativeOptions correlative;
+  // The correlative search scores a pose on the submap's likelihood field (LikelihoodField) of
+  // this sigma, and weighs it by a broad prior around the odometry prediction.
+  double field_sigma = 0.05;  // m
+  CorrelativeOptions correlative{0.1, 0.1, 1 / (2 * 0.3 * 0.3), 1 / (2 * 0.2 * 0.2), 0.004};
   // The search window grows with the odometry motion since the last scan (long gaps, fast turns).
   double window_growth_linear = 0.2;   // metres of window per metre moved
   double window_growth_angular = 0.2;  // radians of window per radian turned
   double max_linear_window = 1.5;
   double max_angular_window = 0.8;
-  RefineOptions refine{1, 1, 1, 30};
   int surface = 1;  // then polished against the submap's echoes as points (SurfaceModel)
   SurfaceRefineOptions surface_refine;
+  // The polish refines a grid match by less than a cell or two; one that moves it farther has
+  // matched the scan's points to the wrong lines (a scan that sees little of the submap, turning
+  // into a new room) and is dropped.
+  double polish_max_shift = 0.1;  // m
+  double polish_max_turn = 0.03;  // rad
   MotionFilterOptions motion_filter;
   int min_match_points = 10;  // fewer echoes than this: trust odometry
 };

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "autonav/core/pose2.h"
+#include "autonav/slam/likelihood_field.h"
 #include "autonav/slam/probability_grid.h"
 #include "autonav/slam/range_inserter.h"
 #include "autonav/slam/surface_model.h"
@@ -19,11 +20,16 @@ struct Submap {
   core::Pose2 local_pose;
   ProbabilityGrid grid;
   SurfaceModel surface;  // the same echoes as points, for sub-cell matching
+  // What local SLAM matches against while the submap is active; emptied when it is finished.
+  std::unique_ptr<LikelihoodField> field;
   int scans = 0;
   bool finished = false;
 
-  Submap(int id_in, core::Pose2 pose, double resolution)
-      : id(id_in), local_pose(pose), grid(resolution, pose.position()) {}
+  Submap(int id_in, core::Pose2 pose, double resolution, double field_sigma)
+      : id(id_in),
+        local_pose(pose),
+        grid(resolution, pose.position()),
+        field(std::make_unique<LikelihoodField>(field_sigma)) {}
 };
 
 // Cartographer's two overlapping active submaps: every scan goes into both; a new submap is begun
@@ -31,7 +37,8 @@ struct Submap {
 // it holds twice that. Scans are matched against the older, fuller one.
 class ActiveSubmaps {
  public:
-  ActiveSubmaps(int scans_per_submap, double resolution, const RangeInserter& inserter);
+  ActiveSubmaps(int scans_per_submap, double resolution, double field_sigma,
+                const RangeInserter& inserter);
 
   // Inserts `data` (local frame), starting and finishing submaps as needed. Returns the ids of the
   // submaps it went into.
@@ -48,6 +55,7 @@ class ActiveSubmaps {
  private:
   int scans_per_submap_;
   double resolution_;
+  double field_sigma_;
   const RangeInserter& inserter_;
   std::vector<std::unique_ptr<Submap>> all_;
   std::vector<int> active_;
