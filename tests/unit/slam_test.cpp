@@ -525,8 +525,10 @@ TEST(PoseGraph, GatesALoopClosureThatAsksForMoreCorrectionThanDriftAlongTheGraph
   const BranchAndBoundOptions window = graph.DriftWindow(37.5);
   EXPECT_NEAR(window.linear_window, 2.175, 1e-12);
   EXPECT_NEAR(window.angular_window, 0.475, 1e-12);
-  EXPECT_EQ(graph.DriftWindow(inf).linear_window, options.search.linear_window);
+  // A pair far apart through the graph gets the widest window, the whole usual angular one.
+  EXPECT_EQ(graph.DriftWindow(inf).linear_window, options.max_linear_window);
   EXPECT_EQ(graph.DriftWindow(inf).angular_window, options.search.angular_window);
+  EXPECT_NEAR(graph.DriftWindow(200).linear_window, 10.3, 1e-12);
   // One search from a vertex gives every vertex's distance: the same as one search per pair.
   const int node_count = static_cast<int>(graph.nodes().size());
   const std::vector<double> from_last = graph.GraphDistances(last, inf);

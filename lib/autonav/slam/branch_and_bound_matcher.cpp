@@ -114,11 +114,13 @@ bool Better(const Candidate& a, const Candidate& b) {
   return a.dx != b.dx ? a.dx < b.dx : a.dy < b.dy;
 }
 
-ScanMatch ToMatch(const ProbabilityGrid& grid, const core::Pose2& initial, const DiscreteScan& scan,
-                  const Candidate& c) {
+ScanMatch ToMatch(const ProbabilityGrid& grid, const core::Pose2& initial,
+                  const std::vector<DiscreteScan>& scans, int cells, const Candidate& c) {
   return {{initial.x + c.dx * grid.resolution(), initial.y + c.dy * grid.resolution(),
-           core::NormalizeAngle(initial.theta + scan.angle)},
-          c.score};
+           core::NormalizeAngle(initial.theta + scans[c.scan].angle)},
+          c.score,
+          std::abs(c.dx) == cells || std::abs(c.dy) == cells || c.scan == 0 ||
+              c.scan + 1 == static_cast<int>(scans.size())};
 }
 
 struct Search {
@@ -211,7 +213,7 @@ std::optional<ScanMatch> MatchBranchAndBound(const ProbabilityGrid& grid,
   Search search{stack, scans, cells, min_score - 1e-12, std::nullopt};
   search.Branch(candidates.data(), candidates.data() + candidates.size(), depth);
   if (!search.best) return std::nullopt;
-  return ToMatch(grid, initial, scans[search.best->scan], *search.best);
+  return ToMatch(grid, initial, scans, cells, *search.best);
 }
 
 std::optional<ScanMatch> MatchBruteForce(const ProbabilityGrid& grid,
@@ -235,7 +237,7 @@ std::optional<ScanMatch> MatchBruteForce(const ProbabilityGrid& grid,
     }
   }
   if (!best) return std::nullopt;
-  return ToMatch(grid, initial, scans[best->scan], *best);
+  return ToMatch(grid, initial, scans, cells, *best);
 }
 
 }  // namespace autonav::slam

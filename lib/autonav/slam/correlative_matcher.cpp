@@ -55,7 +55,8 @@ ScanMatch Search(const ProbabilityGrid& grid, const std::vector<core::Vec2>& poi
         if (weighted > best_weighted) {
           best_weighted = weighted;
           best = {{prior.x + dx * res, prior.y + dy * res, core::NormalizeAngle(prior.theta + da)},
-                  score};
+                  score,
+                  std::abs(dx) == cells || std::abs(dy) == cells || std::abs(a) == angles};
         }
       }
     }

@@ -13,6 +13,10 @@ namespace autonav::slam {
 struct ScanMatch {
   core::Pose2 pose;
   double score = 0;  // mean probability of the cells under the points, in [0.1, 0.9]
+  // On the border of the search window (an outermost translation or angle): the best pose may
+  // lie beyond the window, so the match is no evidence of where the scan belongs. Aliased places
+  // (corridors at a fixed pitch, a maze) put their wrong matches there.
+  bool at_window_edge = false;
 };
 
 // Cartographer's real-time correlative scan matcher: an exhaustive search over every whole-cell

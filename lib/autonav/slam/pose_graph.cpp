@@ -45,7 +45,7 @@ void PoseGraph::AddNode(double t, const core::Pose2& local, std::vector<core::Ve
   }
   std::vector<std::pair<int, int>> pairs;
   for (const auto& [s, stack] : stacks_)
-    if (stack && InReach(id, s)) pairs.push_back({id, s});
+    if (stack && InReach(id, s, WidestReach())) pairs.push_back({id, s});
   SearchSampled(pairs, options_.max_searches_per_node, id);
   if (++nodes_since_optimization_ >= options_.optimize_every)
     Optimize(options_.optimizer.max_iterations, false);
@@ -163,16 +163,28 @@ void PoseGraph::SubmapsFinished(const std::vector<int>& ids) {
     counts_.precompute_seconds += SecondsSince(start);
     std::vector<std::pair<int, int>> pairs;
     for (int n = 0; n < static_cast<int>(nodes_.size()); ++n)
-      if (InReach(n, s)) pairs.push_back({n, s});
+      if (InReach(n, s, WidestReach())) pairs.push_back({n, s});
     SearchSampled(pairs, options_.max_searches_per_submap, static_cast<int>(nodes_.size()) + s);
   }
 }
 
-bool PoseGraph::InReach(int node, int submap) const {
+bool PoseGraph::InReach(int node, int submap, double reach) const {
   const PoseGraphNode& n = nodes_[node];
   if (std::find(n.submaps.begin(), n.submaps.end(), submap) != n.submaps.end()) return false;
   const core::Pose2& s = submap_global_.at(submap);
-  return std::hypot(n.global.x - s.x, n.global.y - s.y) <= options_.max_constraint_distance;
+  return std::hypot(n.global.x - s.x, n.global.y - s.y) <= reach;
+}
+
+double PoseGraph::Reach(const BranchAndBoundOptions& window) const {
+  // A wider window than the usual one reaches as much farther.
+  return options_.max_constraint_distance +
+         std::max(0.0, window.linear_window - options_.search.linear_window);
+}
+
+double PoseGraph::WidestReach() const {
+  BranchAndBoundOptions widest = options_.search;
+  widest.linear_window = std::max(widest.linear_window, options_.max_linear_window);
+  return Reach(widest);
 }
 
 void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int cap, int source) {
@@ -187,16 +199,28 @@ void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int
     return;
   }
   const int n_count = static_cast<int>(nodes_.size());
-  // Pairs farther apart than this through the graph get the whole window.
-  const double far =
-      std::max((options_.search.linear_window - options_.drift_translation) / DriftRate(),
-               (options_.search.angular_window - options_.drift_rotation) /
-                   options_.drift_rotation_per_metre);
-  std::vector<double> dist;  // from `source`, once a pair is sampled
-  for (const auto& [n, s] : pairs) {
-    if (!Sampled(ratio * nodes_[n].novelty)) continue;
+  // Pairs farther apart than this through the graph get the widest window.
+  const double far = std::max((std::max(options_.search.linear_window, options_.max_linear_window) -
+                               options_.drift_translation) /
+                                  DriftRate(),
+                              (options_.search.angular_window - options_.drift_rotation) /
+                                  options_.drift_rotation_per_metre);
+  // Only pairs beyond the usual reach need their graph distance to know whether they are in reach.
+  std::vector<double> dist;
+  auto distance_of = [&](int n, int s) {
     if (dist.empty()) dist = GraphDistances(source, far);
-    const double distance = dist[source < n_count ? n_count + s : n];
+    return dist[source < n_count ? n_count + s : n];
+  };
+  std::vector<std::pair<int, int>> reachable;
+  for (const auto& [n, s] : pairs)
+    if (InReach(n, s, options_.max_constraint_distance) ||
+        InReach(n, s, Reach(DriftWindow(distance_of(n, s)))))
+      reachable.push_back({n, s});
+  if (cap > 0 && !reachable.empty())
+    ratio = std::min(options_.sampling_ratio, cap / static_cast<double>(reachable.size()));
+  for (const auto& [n, s] : reachable) {
+    if (!Sampled(ratio * nodes_[n].novelty)) continue;
+    const double distance = distance_of(n, s);
     SearchLoop(n, s, DriftWindow(distance), options_.min_score, true, distance);
   }
 }
@@ -205,8 +229,8 @@ BranchAndBoundOptions PoseGraph::DriftWindow(double distance) const {
   // Measured 2026-12-18: a search of the whole window that finds nothing (most searches) cost
   // 1 ms on environment-1 and was a third of the run.
   BranchAndBoundOptions window = options_.search;
-  window.linear_window =
-      std::min(window.linear_window, options_.drift_translation + DriftRate() * distance);
+  window.linear_window = std::min(std::max(window.linear_window, options_.max_linear_window),
+                                  options_.drift_translation + DriftRate() * distance);
   window.angular_window =
       std::min(window.angular_window,
                options_.drift_rotation + options_.drift_rotation_per_metre * distance);
@@ -261,7 +285,8 @@ std::optional<std::array<double, 9>> PoseGraph::LoopInformation(
 
 void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& window,
                            double min_score, bool needs_verification, double distance) {
-  if (!InReach(node, submap)) return;  // the dense pass's candidates are not filtered by it
+  // The dense pass's candidates are not filtered by reach before.
+  if (!InReach(node, submap, Reach(window))) return;
   const PoseGraphNode& n = nodes_[node];
   const core::Pose2& s_global = submap_global_.at(submap);
   auto start = std::chrono::steady_clock::now();
@@ -282,12 +307,21 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
   // window's best would have been gated, and in a world of look-alike rooms the narrowed search
   // then accepted the near twin instead (an environment-2 map broke, ATE 0.012 -> 1.47 m). A
   // search of the whole window for anything better is cheap: it needs the match's own score.
+  // The whole window is the usual one, or twice a wider drift window.
+  BranchAndBoundOptions whole = options_.search;
+  whole.linear_window =
+      std::max(whole.linear_window, std::min(options_.max_linear_window, 2 * window.linear_window));
   if (match && needs_verification &&
-      (window.linear_window < options_.search.linear_window ||
-       window.angular_window < options_.search.angular_window) &&
+      (window.linear_window < whole.linear_window ||
+       window.angular_window < whole.angular_window) &&
       MatchBranchAndBound(s.grid, *stacks_.at(submap), points, initial, match->score + 1e-9,
-                          options_.search)) {
+                          whole)) {
     ++counts_.gated;
+    counts_.search_seconds += SecondsSince(start);
+    return;
+  }
+  if (match && match->at_window_edge && options_.reject_window_edge != 0) {
+    ++counts_.at_edge;
     counts_.search_seconds += SecondsSince(start);
     return;
   }

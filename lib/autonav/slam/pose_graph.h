@@ -25,7 +25,12 @@ struct PoseGraphOptions {
   // Loop closures: accurate when right, hence small sigmas, and behind a Huber loss.
   double loop_sigma_translation = 0.02, loop_sigma_rotation = 0.01;
   OptimizerOptions optimizer{1, 50, 1e-6};
-  BranchAndBoundOptions search;         // the loop-closure search window and pyramid depth
+  BranchAndBoundOptions search;  // the loop-closure search window and pyramid depth
+  // A pair that far apart through the graph that drift can have moved it more than
+  // search.linear_window is searched in a window as wide as that drift, up to this, and from as
+  // much farther away: a big loop (Killian Court's, hundreds of metres of corridor) comes back
+  // metres off, and a window of the usual 5 m never finds where it closes.
+  double max_linear_window = 12;        // m
   double max_constraint_distance = 15;  // metres between a node and a submap's origin
   double min_score = 0.55;              // to accept a loop-closure match
   double sampling_ratio = 0.3;          // share of (node, submap) pairs tried
@@ -73,6 +78,11 @@ struct PoseGraphOptions {
   int dense_known_only = 1;
   int dense_min_points = 20;
   double outlier_threshold = 8;  // whitened error that marks a loop closure wrong
+  // A match on the border of its search window is refused (ScanMatch::at_window_edge): the true
+  // pose may lie beyond it, and aliased places put their wrong matches there. Judged against an
+  // exact truth, nearly every wrong dense-pass closure of a maze exploration was one (1.0 m off
+  // in a ±1 m window).
+  int reject_window_edge = 1;
   // A loop closure joins the graph only once another closure of a nearby node (at most
   // verify_window nodes apart) to the same submap agrees with it: the two must imply the motion
   // between their nodes that local SLAM measured, within verify_translation (plus
@@ -165,6 +175,7 @@ struct PoseGraphCounts {
   long long accepted = 0;        // scored at least min_score
   long long rejected = 0;        // scored below
   long long gated = 0;           // scored enough but asked for more correction than drift explains
+  long long at_edge = 0;         // scored enough but on the border of the search window
   long long verified = 0;        // accepted and confirmed by a second, agreeing closure
   long long removed = 0;         // accepted, then dropped as outliers after optimisation
   long long optimizations = 0;
@@ -239,8 +250,12 @@ class PoseGraph {
   // Marks the new loop closure `index` and the earlier ones it agrees with as verified.
   void Verify(int index);
   bool Sampled(double ratio);
-  // Not one of the node's own submaps, and within max_constraint_distance.
-  bool InReach(int node, int submap) const;
+  // Not one of the node's own submaps, and within `reach` of the submap's origin.
+  bool InReach(int node, int submap, double reach) const;
+  // max_constraint_distance, plus what a search window wider than the usual one adds.
+  double Reach(const BranchAndBoundOptions& window) const;
+  // The reach of the widest online window (max_linear_window).
+  double WidestReach() const;
   // Searches `pairs` (node, submap) at sampling_ratio, or fewer so that about `cap` are searched,
   // each pair further weighted by its node's novelty.
   // `source` is the vertex all the pairs share (see GraphDistances): the node or the submap.

@@ -92,6 +92,7 @@ void Slam::FillStats(core::Stats* stats) const {
   stats->Set("loop_closures_accepted", c.accepted);
   stats->Set("loop_closures_rejected", c.rejected);
   stats->Set("loop_closures_gated", c.gated);
+  stats->Set("loop_closures_at_edge", c.at_edge);
   stats->Set("loop_closures_verified", c.verified);
   stats->Set("loop_closures_dense", c.dense_accepted);
   stats->Set("loop_closures_removed", c.removed);
