@@ -9,6 +9,7 @@
 #include "autonav/eval/eval_options.h"
 #include "autonav/eval/eval_output.h"
 #include "autonav/eval/scan_consistency.h"
+#include "autonav/io/carmen_log.h"
 #include "autonav/io/files.h"
 #include "autonav/io/map_io.h"
 #include "autonav/io/scan_log.h"
@@ -76,10 +77,9 @@ ExitCode Scans(const autonav::app::Tool& tool, Flags& f) {
     throw autonav::core::UsageError("--revisit-radius must be positive");
   if (!(f.scans.max_dt >= 0)) throw autonav::core::UsageError("--max-dt must be >= 0");
   io::ScanLog log = io::ReadScanLog(f.estimate);
-  if (log.truncated_line > 0) {
-    tool.Warn(f.estimate + ":" + std::to_string(log.truncated_line) +
-              ": the last line is cut off; ignored");
-  }
+  const std::string warning =
+      io::LogEndWarning(f.estimate, log.truncated_data, log.lines, log.truncated_line);
+  if (!warning.empty()) tool.Warn(warning);
   if (log.scans.empty())
     throw autonav::core::InputError(f.estimate, 0, "no laser scans in the log");
   if (f.output == "-") throw autonav::core::UsageError("-o needs a file: stdout holds the summary");

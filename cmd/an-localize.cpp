@@ -120,10 +120,10 @@ int main(int argc, char** argv) {
     loc::LocalizeResult r = loc::Localize(options, map, map_path, reader, hooks);
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - clock;
     if (progress) std::cerr << "\r\033[K" << std::flush;
-    if (reader.truncated_line() > 0) {
-      tool.Warn(in.name() + ":" + std::to_string(reader.truncated_line()) +
-                ": the last line is cut off; ignored");
-    }
+    if (const std::string warning =
+            io::LogEndWarning(in.name(), in.truncated(), reader.line(), reader.truncated_line());
+        !warning.empty())
+      tool.Warn(warning);
 
     io::OutputFile out(output);
     io::WriteTrajectory(out.stream(), r.trajectory);

@@ -148,10 +148,10 @@ ExitCode Corrupt(const autonav::app::Tool& tool, Flags& f) {
   io::CarmenLogWriter writer(out.stream(), "an-sim", 6);
   autonav::core::Trajectory truth;
   sim::CorruptResult r = sim::Corrupt(o, reader, writer, &truth);
-  if (reader.truncated_line() > 0) {
-    tool.Warn(in.name() + ":" + std::to_string(reader.truncated_line()) +
-              ": the last line is cut off; ignored");
-  }
+  if (const std::string warning =
+          io::LogEndWarning(in.name(), in.truncated(), reader.line(), reader.truncated_line());
+      !warning.empty())
+    tool.Warn(warning);
   Commit(&out, f.truth, truth);
   autonav::core::Stats stats;
   sim::AddCorruptStats(r, &stats);

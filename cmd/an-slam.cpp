@@ -11,6 +11,7 @@
 #include "autonav/app/checks.h"
 #include "autonav/app/tool.h"
 #include "autonav/core/format.h"
+#include "autonav/io/carmen_log.h"
 #include "autonav/io/files.h"
 #include "autonav/io/map_io.h"
 #include "autonav/io/scan_log.h"
@@ -41,9 +42,9 @@ std::vector<autonav::core::LaserScan> ReadLogs(const autonav::app::Tool& tool, c
   std::vector<autonav::core::LaserScan> scans;
   for (const std::string& path : f.logs) {
     autonav::io::ScanLog log = autonav::io::ReadScanLog(path);
-    if (log.truncated_line > 0)
-      tool.Warn(path + ":" + std::to_string(log.truncated_line) +
-                ": the last line is cut off; ignored");
+    const std::string warning =
+        autonav::io::LogEndWarning(path, log.truncated_data, log.lines, log.truncated_line);
+    if (!warning.empty()) tool.Warn(warning);
     if (log.scans.empty()) throw autonav::core::InputError(path, 0, "no laser scans in the log");
     autonav::slam::AppendRun(&scans, std::move(log.scans));
   }

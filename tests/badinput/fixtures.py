@@ -340,8 +340,16 @@ class Fixtures:
             # A log cut off mid-line (a crashed logger) ends there, by design (carmen_log.h).
             variant("truncated", "last-line-cut", "\n".join(lines[:last - 1] + [lines[last - 1][:40]]),
                     last, "the last line is cut off; ignored", outcome="warn", exit=0),
-            variant("truncated", "gz-cut", packed[: len(packed) // 2], None,
-                    "cannot read: unexpected end of file"),
+            # A .gz cut short is read up to its last whole line, with a warning naming the next.
+            Variant("truncated", "gz-cut", self.write("%s-gz-cut.clf" % kind,
+                                                      packed[: len(packed) // 2]),
+                    _at("%s-gz-cut.clf" % kind) + r":\d+",
+                    r"the compressed data ends here \(a truncated \.gz\); the lines before it "
+                    "are used", outcome="warn", exit=0),
+            variant("corrupt", "gz-corrupt",
+                    packed[:len(packed) // 2] + bytes(b ^ 0x5a for b in packed[len(packed) // 2:
+                                                                             len(packed) // 2 + 40])
+                    + packed[len(packed) // 2 + 40:], None, "cannot read: "),
             variant("truncated", "line-cut",
                     "\n".join(lines[: n - 1] + [lines[n - 1][:30]] + lines[n:]) + "\n", n,
                     "FLASER: \\d+ fields, expected at least"),

@@ -86,9 +86,38 @@ TEST(CarmenLogTest, GzipReadsLikePlainText) {
   }
 }
 
+TEST(CarmenLogTest, ATruncatedGzipEndsAtItsLastWholeLine) {
+  // The first 6000 compressed bytes hold the log's first lines and part of one more: the reader
+  // gets the whole lines (the same messages as the plain log's) and is told the data stopped.
+  CarmenLogInput in(kData + "truncated.log.gz");
+  CarmenLogReader reader(in.stream(), in.name());
+  std::vector<CarmenMessage> got;
+  CarmenMessage m;
+  while (reader.Next(&m)) got.push_back(m);
+  EXPECT_TRUE(in.truncated());
+  EXPECT_EQ(reader.truncated_line(), 0);  // no half line reached the reader
+  const auto plain = ReadAllMessages(kData + "intel-head.log");
+  ASSERT_GT(got.size(), 5u);
+  ASSERT_LT(got.size(), plain.size());
+  for (size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(got[k].line, plain[k].line);
+    EXPECT_EQ(got[k].laser.ranges, plain[k].laser.ranges);
+    EXPECT_EQ(got[k].odometry.pose, plain[k].odometry.pose);
+  }
+  EXPECT_EQ(LogEndWarning(in.name(), in.truncated(), reader.line(), reader.truncated_line()),
+            in.name() + ":" + std::to_string(reader.line() + 1) +
+                ": the compressed data ends here (a truncated .gz); the lines before it are used");
+  CarmenLogInput whole(kData + "intel-head.log.gz");
+  CarmenLogReader all(whole.stream(), whole.name());
+  while (all.Next(&m)) {
+  }
+  EXPECT_FALSE(whole.truncated());
+  EXPECT_EQ(LogEndWarning(whole.name(), whole.truncated(), all.line(), all.truncated_line()), "");
+}
+
 TEST(CarmenLogTest, CorruptGzipIsAnError) {
-  std::string e = ErrorOf([] { ReadAllMessages(kData + "truncated.log.gz"); });
-  EXPECT_NE(e.find("truncated.log.gz: cannot read: "), std::string::npos) << e;
+  std::string e = ErrorOf([] { ReadAllMessages(kData + "corrupt.log.gz"); });
+  EXPECT_NE(e.find("corrupt.log.gz: cannot read: "), std::string::npos) << e;
   e = ErrorOf([] { CarmenLogInput in(kData + "missing.log"); });
   EXPECT_NE(e.find("missing.log: cannot open: No such file"), std::string::npos) << e;
 }

@@ -28,13 +28,22 @@ class GzBuffer : public std::streambuf {
   }
   ~GzBuffer() override { gzclose(file_); }
 
+  bool truncated() const { return truncated_; }
+
  protected:
   int_type underflow() override {
     if (gptr() < egptr()) return traits_type::to_int_type(*gptr());
+    if (truncated_) return traits_type::eof();
     int n = gzread(file_, data_.data(), static_cast<unsigned>(data_.size()));
     int err = Z_OK;
     const char* message = gzerror(file_, &err);
-    if (n < 0 || (err != Z_OK && err != Z_STREAM_END)) {
+    if (n >= 0 && err == Z_BUF_ERROR) {
+      // The compressed data stops mid-stream (a download or copy cut short): what came before is
+      // good, so the log ends at the last whole line instead of failing; the rest of a line cut
+      // in two could parse as wrong numbers.
+      truncated_ = true;
+      while (n > 0 && data_[n - 1] != '\n') --n;
+    } else if (n < 0 || (err != Z_OK && err != Z_STREAM_END)) {
       std::string what = err == Z_ERRNO ? std::strerror(errno) : message;
       // zlib starts its message with the path it opened ("<fd:3>" for stdin).
       size_t colon = what.find(": ");
@@ -53,6 +62,7 @@ class GzBuffer : public std::streambuf {
   gzFile file_;
   std::string name_;
   std::vector<char> data_;
+  bool truncated_ = false;
 };
 
 // Splits at blanks (spaces and tabs) into views of `text`.
@@ -69,6 +79,16 @@ void SplitFields(const std::string& text, std::vector<std::string_view>* fields)
 }
 
 }  // namespace
+
+std::string LogEndWarning(const std::string& name, bool truncated_data, int lines,
+                          int truncated_line) {
+  if (truncated_data)
+    return name + ":" + std::to_string(lines + 1) +
+           ": the compressed data ends here (a truncated .gz); the lines before it are used";
+  if (truncated_line > 0)
+    return name + ":" + std::to_string(truncated_line) + ": the last line is cut off; ignored";
+  return "";
+}
 
 double FlaserAngularResolution(size_t beams) {
   if (beams < 2) return std::numbers::pi;
@@ -248,6 +268,10 @@ CarmenLogInput::CarmenLogInput(const std::string& path)
 }
 
 CarmenLogInput::~CarmenLogInput() = default;
+
+bool CarmenLogInput::truncated() const {
+  return static_cast<const GzBuffer*>(buffer_.get())->truncated();
+}
 
 CarmenLogWriter::CarmenLogWriter(std::ostream& out, std::string host, int range_decimals)
     : out_(out), host_(std::move(host)), range_decimals_(range_decimals) {}

@@ -70,7 +70,8 @@ class CarmenLogReader {
 
 // A log opened for streaming, plain or gzip-compressed (recognised by its content, whatever its
 // name), or "-" for stdin. Throws core::IoError when it cannot be opened or its compressed data
-// is corrupt.
+// is corrupt. Compressed data that stops mid-stream (a truncated .gz) is not an error: the stream
+// ends after its last whole line and truncated() says so.
 class CarmenLogInput {
  public:
   explicit CarmenLogInput(const std::string& path);
@@ -80,12 +81,19 @@ class CarmenLogInput {
 
   std::istream& stream() { return stream_; }
   const std::string& name() const { return name_; }
+  bool truncated() const;
 
  private:
   std::string name_;
   std::unique_ptr<std::streambuf> buffer_;
   std::istream stream_;
 };
+
+// The warning for a log that ended early, or "" when it did not: its compressed data stops after
+// `lines` whole lines (`truncated_data`, CarmenLogInput::truncated), or its last line was cut off
+// and dropped (`truncated_line`, CarmenLogReader::truncated_line). Everything before is used.
+std::string LogEndWarning(const std::string& name, bool truncated_data, int lines,
+                          int truncated_line);
 
 // The beam spacing FLASER implies for n beams (see CarmenLogReader).
 double FlaserAngularResolution(size_t beams);

@@ -7,7 +7,9 @@ namespace autonav::io {
 
 ScanLog ReadScanLog(const std::string& path) {
   CarmenLogInput input(path);
-  return ReadScanLog(input.stream(), input.name());
+  ScanLog log = ReadScanLog(input.stream(), input.name());
+  log.truncated_data = input.truncated();
+  return log;
 }
 
 ScanLog ReadScanLog(std::istream& in, const std::string& source) {
@@ -32,6 +34,7 @@ ScanLog ReadScanLog(std::istream& in, const std::string& source) {
   }
   log.skipped_lines = reader.skipped();
   log.truncated_line = reader.truncated_line();
+  log.lines = reader.line();
   return log;
 }
 

@@ -17,6 +17,9 @@ struct ScanLog {
   long long odometry_messages = 0;
   long long skipped_lines = 0;  // unknown messages
   int truncated_line = 0;       // a cut-off last line that was dropped (0: none)
+  // The compressed file stops mid-stream: the log holds its lines up to `lines`, the rest is lost.
+  bool truncated_data = false;
+  int lines = 0;  // lines read
 };
 
 // Reads a whole log (plain, .gz or "-"); errors as CarmenLogReader's.
