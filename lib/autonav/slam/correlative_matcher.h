@@ -48,10 +48,13 @@ double AngularSearchStep(const std::vector<core::Vec2>& points, double resolutio
 // `points` in the robot frame; `prior` the robot's pose in the grid's frame.
 ScanMatch MatchCorrelative(const ProbabilityGrid& grid, const std::vector<core::Vec2>& points,
                            const core::Pose2& prior, const CorrelativeOptions& options);
-// The same search scored on a likelihood field that follows `grid` (its cells); the score is then
-// the field's mean under the points, in [0, 1].
-ScanMatch MatchCorrelative(const ProbabilityGrid& grid, const LikelihoodField& field,
-                           const std::vector<core::Vec2>& points, const core::Pose2& prior,
-                           const CorrelativeOptions& options);
+// The same search scored on a likelihood field: the score is the field's mean under the points,
+// in [0, 1]. With `coarse_candidates` > 0 it runs coarse to fine: the window is first searched on
+// the field's coarse level (its cells and angular steps coarse_factor times larger), and only
+// around the best `coarse_candidates` coarse poses (two coarse steps apart at least) on the fine
+// level; 0 searches every fine candidate.
+ScanMatch MatchField(const LikelihoodField& field, const std::vector<core::Vec2>& points,
+                     const core::Pose2& prior, const CorrelativeOptions& options,
+                     int coarse_candidates);
 
 }  // namespace autonav::slam

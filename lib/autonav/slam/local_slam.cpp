@@ -25,7 +25,7 @@ core::Pose2 LocalSlam::Match(const core::Pose2& prediction, const core::Pose2& m
       std::min(options_.max_angular_window,
                csm.angular_window + options_.window_growth_angular * std::abs(motion.theta));
   const Submap& submap = *submaps_.matching();
-  ScanMatch coarse = MatchCorrelative(submap.grid, *submap.field, points, prediction, csm);
+  ScanMatch coarse = MatchField(*submap.field, points, prediction, csm, options_.coarse_candidates);
   Refinement fine{coarse.pose};
   if (options_.surface != 0) {
     PolishGridMatch(submap.surface, points, options_.surface_refine, &fine);

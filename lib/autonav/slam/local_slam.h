@@ -33,6 +33,9 @@ struct LocalSlamOptions {
   // The correlative search scores a pose on the submap's likelihood field (LikelihoodField) of
   // this sigma, and weighs it by a broad prior around the odometry prediction.
   double field_sigma = 0.05;  // m
+  // The search runs coarse to fine around this many coarse candidates (MatchField; 0: every
+  // fine candidate).
+  int coarse_candidates = 4;
   CorrelativeOptions correlative{0.1, 0.1, 1 / (2 * 0.3 * 0.3), 1 / (2 * 0.2 * 0.2), 0.004};
   // The search window grows with the odometry motion since the last scan (long gaps, fast turns).
   double window_growth_linear = 0.2;   // metres of window per metre moved
