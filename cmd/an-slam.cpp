@@ -102,6 +102,10 @@ int main(int argc, char** argv) {
         if (show) std::cerr << "\ran-slam: scan " << done << "/" << total << std::flush;
       });
       if (show) std::cerr << "\n";
+      if (result.no_odometry)
+        tool.Warn(
+            "the log carries no odometry (every scan at the same pose): mapped by scan "
+            "matching alone, from a constant-velocity guess");
     }
     if (trajectory) autonav::io::WriteTrajectory(trajectory->stream(), result.trajectory);
     autonav::io::WriteMap(f.output, result.map);

@@ -37,6 +37,7 @@ autonav_unit_test(carmen_log_test)
 autonav_unit_test(eval_test)
 autonav_unit_test(localize_test)
 autonav_unit_test(slam_test)
+autonav_unit_test(slam_sparse_test)
 autonav_unit_test(slam_surface_test)
 autonav_unit_test(bench_test)
 

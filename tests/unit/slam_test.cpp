@@ -39,7 +39,7 @@ TEST(ProbabilityGrid, HitAndMissMultiplyTheOdds) {
   ProbabilityGrid grid(0.1, {0, 0}, 8);
   RangeInserter inserter(0.6, 0.4);
   // One beam from (0.05, 0.05) along +x ending in the cell of (0.35, 0.05).
-  RangeData data{{0.05, 0.05}, {{0.35, 0.05}}, {}};
+  RangeData data{{0.05, 0.05}, {{0.35, 0.05}}, {}, {}};
   inserter.Insert(data, &grid);
   int hi, hj, oi, oj;
   grid.CellOf({0.35, 0.05}, &hi, &hj);
@@ -60,7 +60,7 @@ TEST(ProbabilityGrid, AMissMarginKeepsTheCellsJustShortOfAnEchoUntouched) {
   ProbabilityGrid grid(0.1, {0, 0}, 16);
   RangeInserter inserter(0.6, 0.4, 0.12);
   // A beam from (0.05, 0.05) to (0.75, 0.05): misses stop at 0.63, in the cell before the echo's.
-  RangeData data{{0.05, 0.05}, {{0.75, 0.05}}, {}};
+  RangeData data{{0.05, 0.05}, {{0.75, 0.05}}, {}, {}};
   inserter.Insert(data, &grid);
   int oi, oj, hi, hj;
   grid.CellOf({0.05, 0.05}, &oi, &oj);
@@ -70,7 +70,7 @@ TEST(ProbabilityGrid, AMissMarginKeepsTheCellsJustShortOfAnEchoUntouched) {
   EXPECT_NEAR(grid.Probability(hi, hj), 0.6, 1e-4);
   // A beam shorter than the margin clears nothing.
   ProbabilityGrid short_grid(0.1, {0, 0}, 16);
-  inserter.Insert({{0.05, 0.05}, {{0.14, 0.05}}, {}}, &short_grid);
+  inserter.Insert({{0.05, 0.05}, {{0.14, 0.05}}, {}, {}}, &short_grid);
   EXPECT_FALSE(short_grid.IsKnown(oi, oj));
 }
 
@@ -78,7 +78,7 @@ TEST(ProbabilityGrid, ACellChangesOncePerScan) {
   ProbabilityGrid grid(0.1, {0, 0}, 8);
   RangeInserter inserter(0.6, 0.4);
   // Two echoes in one cell and a second beam crossing it: one hit, no miss.
-  RangeData data{{0.05, 0.05}, {{0.32, 0.05}, {0.34, 0.06}, {0.55, 0.05}}, {}};
+  RangeData data{{0.05, 0.05}, {{0.32, 0.05}, {0.34, 0.06}, {0.55, 0.05}}, {}, {}};
   inserter.Insert(data, &grid);
   int i, j;
   grid.CellOf({0.33, 0.05}, &i, &j);
@@ -332,7 +332,7 @@ TEST(ScanRefiner, ACorridorPinsOnlyTheAcrossDirection) {
   std::vector<Vec2> walls;
   for (double x = -10; x <= 10; x += 0.05)
     walls.push_back({x, 1.025}), walls.push_back({x, -0.975});
-  RangeData data{{0, 0}, walls, {}};
+  RangeData data{{0, 0}, walls, {}, {}};
   for (int k = 0; k < 5; ++k) inserter.Insert(data, &grid);
   std::vector<Vec2> scan;
   for (double x = -4; x <= 4; x += 0.1) scan.push_back({x, 1.025}), scan.push_back({x, -0.975});
@@ -416,7 +416,7 @@ struct StraightRun {
       : graph(options, submaps) {
     for (int k = 0; k < count; ++k) {
       const Pose2 pose{step * k, 0, 0};
-      graph.AddNode(k, pose, {}, submaps.Insert({pose.position(), {}, {}}));
+      graph.AddNode(k, pose, {}, submaps.Insert({pose.position(), {}, {}, {}}));
       graph.SubmapsFinished(submaps.just_finished());
     }
   }

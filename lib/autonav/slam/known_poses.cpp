@@ -24,6 +24,7 @@ PosedScans PairWithKnownPoses(const std::vector<core::LaserScan>& scans,
     const core::TimedPose* best = &trajectory.poses[match[k]];
     RangeData data = ScanToRangeData(scan, options.range);
     data.returns = VoxelFilter(data.returns, options.voxel_size);
+    data.fill = {};  // the final map counts beams
     out.data.push_back(std::move(data));
     out.poses.push_back({best->x, best->y, best->theta});
     out.times.push_back(scan.t);

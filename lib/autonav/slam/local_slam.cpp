@@ -24,6 +24,14 @@ core::Pose2 LocalSlam::Match(const core::Pose2& prediction, const core::Pose2& m
   csm.angular_window =
       std::min(options_.max_angular_window,
                csm.angular_window + options_.window_growth_angular * std::abs(motion.theta));
+  if (options_.no_odometry) {
+    const double st = options_.no_odometry_sigma_translation;
+    const double sr = options_.no_odometry_sigma_rotation;
+    csm.linear_window = options_.no_odometry_linear_window;
+    csm.angular_window = options_.no_odometry_angular_window;
+    csm.translation_cost = 1 / (2 * st * st);
+    csm.rotation_cost = 1 / (2 * sr * sr);
+  }
   const Submap& submap = *submaps_.matching();
   ScanMatch coarse = MatchField(*submap.field, points, prediction, csm, options_.coarse_candidates);
   Refinement fine{coarse.pose};
@@ -54,6 +62,7 @@ LocalResult LocalSlam::Add(const core::LaserScan& scan, const RangeData& data,
   // The first scan anchors the local frame at its odometry pose, so a log whose odometry starts at
   // the true pose gives a map in the world frame.
   core::Pose2 motion = started_ ? core::Between(last_odometry_, odometry) : core::Pose2{};
+  if (options_.no_odometry) motion = last_motion_;  // constant velocity
   core::Pose2 prediction = started_ ? core::Compose(last_pose_, motion) : odometry;
   auto start = std::chrono::steady_clock::now();
   result.pose = prediction;
@@ -62,6 +71,7 @@ LocalResult LocalSlam::Add(const core::LaserScan& scan, const RangeData& data,
     result.pose = Match(prediction, motion, match_points, &result);
   }
   match_seconds_ += SecondsSince(start);
+  if (started_) last_motion_ = core::Between(last_pose_, result.pose);
   started_ = true;
   last_odometry_ = odometry;
   last_pose_ = result.pose;

@@ -51,6 +51,12 @@ struct LocalSlamOptions {
   double polish_max_turn = 0.03;  // rad
   MotionFilterOptions motion_filter;
   int min_match_points = 10;  // fewer echoes than this: trust odometry
+  // A log without odometry (every scan at the same pose) is matched from a constant-velocity
+  // prediction (the last matched motion again) in this window, under a broad prior around it.
+  bool no_odometry = false;
+  double no_odometry_linear_window = 1.5;   // m
+  double no_odometry_angular_window = 0.8;  // rad
+  double no_odometry_sigma_translation = 1, no_odometry_sigma_rotation = 0.5;
 };
 
 // The local pose of one scan and where it went.
@@ -89,6 +95,7 @@ class LocalSlam {
   bool started_ = false;
   core::Pose2 last_odometry_;
   core::Pose2 last_pose_;
+  core::Pose2 last_motion_;  // between the last two scans' local poses
   bool inserted_any_ = false;
   double last_inserted_t_ = 0;
   core::Pose2 last_inserted_pose_;

@@ -34,6 +34,7 @@ RangeData ScanToRangeData(const core::LaserScan& scan, const RangeOptions& optio
       for (size_t m = k; m < end; ++m) kind[m] = -1;
     k = end;
   }
+  core::Vec2 previous;
   for (size_t k = 0; k < n; ++k) {
     if (kind[k] < 0) continue;
     const bool echo = kind[k] == 1;
@@ -41,6 +42,17 @@ RangeData ScanToRangeData(const core::LaserScan& scan, const RangeOptions& optio
     const double a = scan.BeamAngle(k);
     core::Vec2 p = laser.Apply({length * std::cos(a), length * std::sin(a)});
     (echo ? data.returns : data.misses).push_back(p);
+    if (echo && k > 0 && kind[k - 1] == 1 && options.fill_gap > 0 && options.fill_step > 0) {
+      const double gap = std::hypot(p.x - previous.x, p.y - previous.y);
+      const int steps = static_cast<int>(gap / options.fill_step);
+      if (gap <= options.fill_gap)
+        for (int s = 1; s < steps; ++s) {
+          const double f = static_cast<double>(s) / steps;
+          data.fill.push_back(
+              {previous.x + f * (p.x - previous.x), previous.y + f * (p.y - previous.y)});
+        }
+    }
+    if (echo) previous = p;
   }
   return data;
 }
@@ -53,7 +65,8 @@ std::vector<core::Vec2> Transform(const std::vector<core::Vec2>& points, const c
 }
 
 RangeData Transform(const RangeData& data, const core::Pose2& pose) {
-  return {pose.Apply(data.origin), Transform(data.returns, pose), Transform(data.misses, pose)};
+  return {pose.Apply(data.origin), Transform(data.returns, pose), Transform(data.misses, pose),
+          Transform(data.fill, pose)};
 }
 
 std::vector<core::Vec2> VoxelFilter(const std::vector<core::Vec2>& points, double size) {

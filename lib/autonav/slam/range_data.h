@@ -16,6 +16,9 @@ struct RangeData {
   core::Vec2 origin;
   std::vector<core::Vec2> returns;
   std::vector<core::Vec2> misses;
+  // Points on the surface between the echoes of adjacent beams (RangeOptions::fill_gap): walls to
+  // the submaps, nothing to the final map (which counts beams).
+  std::vector<core::Vec2> fill;
 };
 
 struct RangeOptions {
@@ -30,11 +33,19 @@ struct RangeOptions {
   // two of three clean environment-2 explorations (0.013 -> 1.39 m, the look-alike rooms' fold),
   // docs/slam.md.
   int dropout_run = 3;
+  // Two echoes of adjacent beams at most fill_gap apart lie on one surface, which is filled in
+  // between them every fill_step (0: no fill). Sparse beams put a wall's echoes centimetres to
+  // decimetres apart, and a scan that moved along the wall puts its own echoes in the same
+  // pattern: against the bare echoes the robot's true motion along a corridor scores worse than
+  // no motion at all (a synthetic hall: 0.34 against 0.51). Against the filled wall it does not.
+  double fill_gap = 0.5;     // m
+  double fill_step = 0.025;  // m
 };
 
 // The scan in the robot's frame: the laser's offset on the robot comes from the log (laser pose
 // relative to the robot pose), readings at or beyond the scan's max_range or options.max_range are
-// misses (but see dropout_run), readings below min_range and non-finite readings are dropped.
+// misses (but see dropout_run), readings below min_range and non-finite readings are dropped;
+// the surface between adjacent echoes is filled in (fill_gap).
 RangeData ScanToRangeData(const core::LaserScan& scan, const RangeOptions& options);
 
 // `data` moved by `pose` (robot frame to the pose's parent frame).

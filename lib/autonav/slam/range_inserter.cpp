@@ -16,10 +16,13 @@ void RangeInserter::Insert(const RangeData& data, ProbabilityGrid* grid) const {
   grid->GrowToInclude(data.origin);
   for (const core::Vec2& p : data.returns) grid->GrowToInclude(p);
   for (const core::Vec2& p : data.misses) grid->GrowToInclude(p);
-  for (const core::Vec2& p : data.returns) {
-    int i, j;
-    grid->CellOf(p, &i, &j);
-    grid->ApplyTable(i, j, hit_table_);
+  for (const core::Vec2& p : data.fill) grid->GrowToInclude(p);
+  for (const auto* hits : {&data.returns, &data.fill}) {
+    for (const core::Vec2& p : *hits) {
+      int i, j;
+      grid->CellOf(p, &i, &j);
+      grid->ApplyTable(i, j, hit_table_);
+    }
   }
   auto miss = [&](int i, int j) {
     if (grid->InBounds(i, j)) grid->ApplyTable(i, j, miss_table_);

@@ -36,18 +36,32 @@ SlamResult MapWithKnownPoses(const std::vector<core::LaserScan>& scans,
   return result;
 }
 
+bool HasNoOdometry(const std::vector<core::LaserScan>& scans) {
+  if (scans.size() < 2) return false;
+  const core::Pose2& first = scans.front().robot_pose;
+  for (const core::LaserScan& s : scans)
+    if (s.has_pose && (s.robot_pose.x != first.x || s.robot_pose.y != first.y ||
+                       s.robot_pose.theta != first.theta))
+      return false;
+  return true;
+}
+
 SlamResult RunSlam(const std::vector<core::LaserScan>& scans, const SlamOptions& options,
                    const std::function<void(size_t, size_t)>& progress) {
   auto start = std::chrono::steady_clock::now();
-  Slam slam(options);
+  const bool no_odometry = HasNoOdometry(scans);
+  SlamOptions used = options;
+  used.local.no_odometry = used.local.no_odometry || no_odometry;
+  Slam slam(used);
   for (size_t k = 0; k < scans.size(); ++k) {
     slam.AddScan(scans[k]);
     if (progress && (k % 10 == 0 || k + 1 == scans.size())) progress(k + 1, scans.size());
   }
   slam.Finish();
   auto mapped = std::chrono::steady_clock::now();
-  SlamResult result{slam.BuildMap(), slam.Trajectory(), {}, 0};
+  SlamResult result{slam.BuildMap(), slam.Trajectory(), {}, 0, used.local.no_odometry};
   slam.FillStats(&result.stats);
+  result.stats.Set("odometry", std::string(result.no_odometry ? "none" : "log"));
   auto end = std::chrono::steady_clock::now();
   result.stats.Set("seconds_map", std::chrono::duration<double>(end - mapped).count());
   result.stats.Set("seconds_total", std::chrono::duration<double>(end - start).count());

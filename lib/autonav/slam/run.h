@@ -23,7 +23,13 @@ struct SlamResult {
   core::Trajectory trajectory;  // one pose per scan
   core::Stats stats;
   long long unmatched_scans = 0;  // with known poses: scans that had none
+  // The log carried no odometry (HasNoOdometry): it was mapped by scan matching alone.
+  bool no_odometry = false;
 };
+
+// Whether the scans carry no odometry: more than one scan, and every one at the same robot pose
+// (a log whose poses are all zero, RAWLASER1 without ODOM), or none with a pose at all.
+bool HasNoOdometry(const std::vector<core::LaserScan>& scans);
 
 // Mapping with known poses (no SLAM): each scan at the pose of `known` nearest in time within
 // max_dt; the trajectory holds the poses used, the stats the scans with and without one.
@@ -32,7 +38,9 @@ SlamResult MapWithKnownPoses(const std::vector<core::LaserScan>& scans,
                              const core::Trajectory& known, const std::string& known_source,
                              double max_dt, const SlamOptions& options);
 
-// SLAM over the scans (in time order); `progress(done, total)` is called now and then.
+// SLAM over the scans (in time order); `progress(done, total)` is called now and then. Scans
+// without odometry (HasNoOdometry) are matched from a constant-velocity prediction in a wide
+// window (LocalSlamOptions::no_odometry).
 SlamResult RunSlam(const std::vector<core::LaserScan>& scans, const SlamOptions& options,
                    const std::function<void(size_t, size_t)>& progress = {});
 

@@ -39,6 +39,7 @@ void Slam::AddScan(const core::LaserScan& scan) {
     graph_->AddNode(scan.t, local.pose, AdaptiveVoxelFilter(data.returns, options_.loop_filter),
                     local.submaps);
     graph_->SubmapsFinished(local_->submaps().just_finished());
+    data.fill = {};  // for the submaps only: the final map counts beams
     node_data_.push_back(std::move(data));
     node = static_cast<int>(node_data_.size()) - 1;
   }

@@ -22,6 +22,7 @@ std::vector<int> ActiveSubmaps::Insert(const RangeData& data) {
   for (int id : active_) {
     inserter_.Insert(data, &all_[id]->grid);
     all_[id]->field->Update(all_[id]->grid, data.returns);
+    all_[id]->field->Update(all_[id]->grid, data.fill);
     all_[id]->surface.Add(data.returns, data.origin);
     ++all_[id]->scans;
   }
