@@ -29,6 +29,7 @@ struct Flags {
   std::string output, trajectory, poses;
   double resolution = 0.05, max_dt = 0.05;
   std::vector<std::string> params;
+  bool strict = false;
 };
 
 void SetParams(const Flags& f, autonav::slam::SlamOptions* options) {
@@ -57,16 +58,19 @@ int main(int argc, char** argv) {
   autonav::app::Tool tool(
       "an-slam",
       "Build an occupancy map from lidar scans and odometry (CARMEN logs, .gz read as is), in the\n"
-      "manner of Cartographer: each scan is matched against the active submap (correlative search\n"
-      "around the odometry prediction, then bicubic Levenberg-Marquardt refinement) and inserted\n"
-      "into two overlapping probability-grid submaps; a pose graph of scans and submaps gets loop\n"
-      "closures from branch-and-bound matching and is optimised with a Huber loss. The map is\n"
-      "drawn from every scan at its optimised pose. Several logs are consecutive parts of one "
-      "run.\n"
-      "With --poses the scans are mapped at known poses instead (no SLAM).",
+      "manner of Cartographer: each scan is matched against the active submap (a coarse-to-fine\n"
+      "correlative search on the submap's likelihood field around the odometry prediction, then a\n"
+      "point-to-line polish) and inserted into two overlapping probability-grid submaps; a pose\n"
+      "graph of scans and submaps gets loop closures from branch-and-bound matching and is\n"
+      "optimised with a Huber loss. The map is drawn from every scan at its optimised pose, and\n"
+      "checked against itself: each place seen on two passes must look alike on both (the verdict\n"
+      "line; --strict). A log without odometry is mapped by scan matching alone. Several logs are\n"
+      "consecutive parts of one run. With --poses the scans are mapped at known poses instead.",
       "  an-slam intel.clf.gz -o intel.yaml --trajectory intel-poses.csv --stats slam.json\n"
+      "  an-slam intel.clf.gz -o intel.yaml --strict || echo 'the map failed its check'\n"
       "  an-slam intel.clf.gz --poses intel-truth.csv -o intel-reference.yaml\n"
-      "  an-render intel.yaml --trajectory intel-poses.csv -o intel.png\n");
+      "  an-render intel.yaml --trajectory intel-poses.csv -o intel.png\n",
+      "with --strict: the map failed its own check (written all the same)");
   auto& app = tool.app();
   Flags f;
   app.add_option("logs", f.logs, "CARMEN logs of one run, in order")->required();
@@ -79,6 +83,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-dt", f.max_dt, "With --poses: largest scan-to-pose time difference, s")
       ->capture_default_str()
       ->check(autonav::app::AtLeast(0));
+  app.add_flag("--strict", f.strict,
+               "Exit 1 when the map fails its own check (its passes through one place disagree); "
+               "the map and trajectory are written all the same");
   app.add_option("--param", f.params,
                  "Tuning parameter NAME=VALUE (repeatable):" + autonav::slam::SlamParamHelp());
 
@@ -114,6 +121,12 @@ int main(int argc, char** argv) {
     tool.Info(std::to_string(scans.size()) + " scans -> " + f.output + ": " +
               std::to_string(result.map.width()) + " x " + std::to_string(result.map.height()) +
               " cells at " + FormatFixed(f.resolution) + " m");
-    return ExitCode::kSuccess;
+    if (!f.poses.empty()) return ExitCode::kSuccess;
+    if (result.check.consistent) {
+      tool.Info("check: " + result.check.Verdict());
+      return ExitCode::kSuccess;
+    }
+    tool.Warn("check: " + result.check.Verdict());
+    return f.strict ? ExitCode::kNegative : ExitCode::kSuccess;
   });
 }

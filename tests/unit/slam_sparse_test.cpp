@@ -11,7 +11,9 @@
 
 #include "autonav/core/laser_scan.h"
 #include "autonav/core/pose2.h"
+#include "autonav/slam/range_data.h"
 #include "autonav/slam/run.h"
+#include "autonav/slam/self_check.h"
 #include "autonav/slam/slam.h"
 
 namespace autonav::slam {
@@ -195,6 +197,34 @@ TEST(SparseHall, OdometryIsMissingOnlyWhenEveryScanHasTheSamePose) {
   EXPECT_TRUE(HasNoOdometry(scans));
   scans.resize(1);  // a single scan says nothing
   EXPECT_FALSE(HasNoOdometry(scans));
+}
+
+TEST(SelfCheck, ASecondLapOffByAFewDecimetresDisagreesWithTheFirst) {
+  // Two laps of the hall; the check compares each place with the other lap's scans there.
+  std::vector<Pose2> path = LoopPath(1.0, kPi / 4);
+  const size_t lap = path.size();
+  path.insert(path.end(), path.begin() + 1, path.end());
+  const std::vector<core::LaserScan> scans = Scans(path, 0, true);
+  std::vector<RangeData> data;
+  std::vector<double> travel;
+  for (size_t k = 0; k < scans.size(); ++k) {
+    data.push_back(ScanToRangeData(scans[k], RangeOptions{}));
+    travel.push_back(k == 0 ? 0
+                            : travel.back() +
+                                  std::hypot(path[k].x - path[k - 1].x, path[k].y - path[k - 1].y));
+  }
+  SelfCheck right = CheckRevisits(data, path, travel, SelfCheckOptions{});
+  EXPECT_TRUE(right.consistent) << right.Verdict();
+  EXPECT_GT(right.compared, 50);
+  EXPECT_EQ(right.disagreeing, 0) << right.Verdict();
+  // The second lap 0.25 m and 1° off: a doubled wall, what a loop that did not close leaves.
+  std::vector<Pose2> doubled = path;
+  for (size_t k = lap; k < doubled.size(); ++k)
+    doubled[k] = core::Compose(Pose2{0.25, 0, 0.0175}, doubled[k]);
+  SelfCheck wrong = CheckRevisits(data, doubled, travel, SelfCheckOptions{});
+  EXPECT_FALSE(wrong.consistent) << wrong.Verdict();
+  EXPECT_GT(wrong.disagreeing, wrong.compared / 2) << wrong.Verdict();
+  EXPECT_NE(wrong.Verdict().find("INCONSISTENT"), std::string::npos);
 }
 
 }  // namespace

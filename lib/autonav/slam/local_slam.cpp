@@ -34,6 +34,20 @@ core::Pose2 LocalSlam::Match(const core::Pose2& prediction, const core::Pose2& m
   }
   const Submap& submap = *submaps_.matching();
   ScanMatch coarse = MatchField(*submap.field, points, prediction, csm, options_.coarse_candidates);
+  if (coarse.at_window_edge) {
+    // The best pose may lie beyond the window: look twice as far, and if the match is on that
+    // border too, trust the prediction rather than a match that is no evidence.
+    CorrelativeOptions wider = csm;
+    wider.linear_window *= 2;
+    wider.angular_window *= 2;
+    coarse = MatchField(*submap.field, points, prediction, wider, options_.coarse_candidates);
+    if (coarse.at_window_edge) {
+      result->unsure = true;
+      ++unsure_;
+      result->matched = true;
+      return prediction;
+    }
+  }
   Refinement fine{coarse.pose};
   if (options_.surface != 0) {
     PolishGridMatch(submap.surface, points, options_.surface_refine, &fine);

@@ -61,9 +61,12 @@ struct LocalSlamOptions {
 
 // The local pose of one scan and where it went.
 struct LocalResult {
-  core::Pose2 pose;          // in the local SLAM frame
-  double score = 0;          // the correlative match's score (0 when not matched)
-  bool matched = false;      // false: odometry only (first scan, too few echoes)
+  core::Pose2 pose;      // in the local SLAM frame
+  double score = 0;      // the correlative match's score (0 when not matched)
+  bool matched = false;  // false: odometry only (first scan, too few echoes)
+  // The best match lay on the border of its window, and of a window twice as wide: the scan
+  // could not say where it belongs, and the odometry prediction was kept.
+  bool unsure = false;
   bool inserted = false;     // passed the motion filter
   std::vector<int> submaps;  // submaps it was inserted into
 };
@@ -82,6 +85,7 @@ class LocalSlam {
 
   const ActiveSubmaps& submaps() const { return submaps_; }
   double match_seconds() const { return match_seconds_; }
+  long long unsure_matches() const { return unsure_; }
   double insert_seconds() const { return insert_seconds_; }
 
  private:
@@ -99,6 +103,7 @@ class LocalSlam {
   bool inserted_any_ = false;
   double last_inserted_t_ = 0;
   core::Pose2 last_inserted_pose_;
+  long long unsure_ = 0;
   double match_seconds_ = 0;
   double insert_seconds_ = 0;
 };

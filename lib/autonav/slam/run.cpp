@@ -27,7 +27,9 @@ SlamResult MapWithKnownPoses(const std::vector<core::LaserScan>& scans,
   PosedScans posed = PairWithKnownPoses(scans, known, max_dt, options);
   if (posed.poses.empty())
     throw core::InputError(known_source, 0, "no pose within --max-dt of any scan");
-  SlamResult result{BuildMap(posed.data, posed.poses, options.map), {}, {}, posed.unmatched};
+  SlamResult result;
+  result.map = BuildMap(posed.data, posed.poses, options.map);
+  result.unmatched_scans = posed.unmatched;
   for (size_t k = 0; k < posed.poses.size(); ++k)
     result.trajectory.poses.push_back(
         {posed.times[k], posed.poses[k].x, posed.poses[k].y, posed.poses[k].theta});
@@ -59,7 +61,8 @@ SlamResult RunSlam(const std::vector<core::LaserScan>& scans, const SlamOptions&
   }
   slam.Finish();
   auto mapped = std::chrono::steady_clock::now();
-  SlamResult result{slam.BuildMap(), slam.Trajectory(), {}, 0, used.local.no_odometry};
+  SlamResult result{slam.BuildMap(),        slam.Trajectory(), {}, 0,
+                    used.local.no_odometry, slam.check()};
   slam.FillStats(&result.stats);
   result.stats.Set("odometry", std::string(result.no_odometry ? "none" : "log"));
   auto end = std::chrono::steady_clock::now();

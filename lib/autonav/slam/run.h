@@ -25,6 +25,7 @@ struct SlamResult {
   long long unmatched_scans = 0;  // with known poses: scans that had none
   // The log carried no odometry (HasNoOdometry): it was mapped by scan matching alone.
   bool no_odometry = false;
+  SelfCheck check;  // SLAM's check of its own result (not with known poses)
 };
 
 // Whether the scans carry no odometry: more than one scan, and every one at the same robot pose

@@ -2,6 +2,7 @@
 #include "autonav/slam/slam.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "autonav/core/stopwatch.h"
 
@@ -63,6 +64,16 @@ void Slam::Finish() {
   }
   RefineAgainstMap(node_data_, local, options_.refinement, &refined_);
   refine_seconds_ = SecondsSince(start);
+  start = std::chrono::steady_clock::now();
+  std::vector<double> travel;
+  for (size_t k = 0; k < local.size(); ++k)
+    travel.push_back(k == 0 ? 0.0
+                            : travel.back() + std::hypot(local[k].x - local[k - 1].x,
+                                                         local[k].y - local[k - 1].y));
+  check_ = CheckRevisits(node_data_, refined_, travel, options_.check);
+  check_.unsure_matches = local_->unsure_matches();
+  check_.matched = matched_;
+  check_seconds_ = SecondsSince(start);
 }
 
 core::Trajectory Slam::Trajectory() const {
@@ -105,6 +116,8 @@ void Slam::FillStats(core::Stats* stats) const {
   stats->Set("seconds_loop_search", c.search_seconds);
   stats->Set("seconds_optimize", c.optimize_seconds);
   stats->Set("seconds_map_refinement", refine_seconds_);
+  stats->Set("seconds_check", check_seconds_);
+  check_.AddTo(stats);
 }
 
 }  // namespace autonav::slam

@@ -13,6 +13,7 @@
 #include "autonav/slam/map_refinement.h"
 #include "autonav/slam/pose_graph.h"
 #include "autonav/slam/range_data.h"
+#include "autonav/slam/self_check.h"
 
 namespace autonav::slam {
 
@@ -31,6 +32,7 @@ struct SlamOptions {
   MapOptions map;
   // The point-to-line matcher's values, for every stage that uses it (local, loop, refinement).
   SurfaceRefineOptions surface;
+  SelfCheckOptions check;
 };
 
 // The whole SLAM run: local SLAM per scan, global SLAM per inserted node, a final optimisation,
@@ -53,6 +55,8 @@ class Slam {
   size_t scan_count() const { return scans_.size(); }
   // Counts and per-stage timings for --stats.
   void FillStats(core::Stats* stats) const;
+  // The check of the result against itself (after Finish).
+  const SelfCheck& check() const { return check_; }
 
  private:
   struct ScanRecord {
@@ -71,6 +75,8 @@ class Slam {
   long long matched_ = 0;
   double filter_seconds_ = 0;
   double refine_seconds_ = 0;
+  double check_seconds_ = 0;
+  SelfCheck check_;
 };
 
 }  // namespace autonav::slam
