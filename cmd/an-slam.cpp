@@ -30,11 +30,13 @@ struct Flags {
   double resolution = 0.05, max_dt = 0.05;
   std::vector<std::string> params;
   bool strict = false;
+  int threads = 0;
 };
 
 void SetParams(const Flags& f, autonav::slam::SlamOptions* options) {
   options->local.resolution = options->map.resolution = options->refinement.resolution =
       f.resolution;
+  options->threads = f.threads;
   for (const auto& [name, value] : autonav::app::ParamPairs(f.params))
     autonav::slam::SetSlamParam(options, name, value);
 }
@@ -83,6 +85,11 @@ int main(int argc, char** argv) {
   app.add_option("--max-dt", f.max_dt, "With --poses: largest scan-to-pose time difference, s")
       ->capture_default_str()
       ->check(autonav::app::AtLeast(0));
+  app.add_option("--threads", f.threads,
+                 "Threads for loop closure, refinement and the check (0: all); the result is the "
+                 "same for any count")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   app.add_flag("--strict", f.strict,
                "Exit 1 when the map fails its own check (its passes through one place disagree); "
                "the map and trajectory are written all the same");

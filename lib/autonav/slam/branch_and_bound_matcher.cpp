@@ -91,10 +91,22 @@ double Score(const DiscreteScan& scan, int dx, int dy, At&& at) {
 // The same score on one pyramid level, from the scan's precomputed indices.
 double Score(const DiscreteScan& scan, int dx, int dy, const PrecomputationGrid& level) {
   const uint8_t* cells = level.data();
-  const int shift = dy * level.width() + dx;
   long sum = 0;
-  if (scan.column_min + dx >= 0 && scan.row_min + dy >= 0 && scan.column_max + dx < level.width() &&
-      scan.row_max + dy < level.height()) {
+  const bool inside = scan.column_min + dx >= 0 && scan.row_min + dy >= 0 &&
+                      scan.column_max + dx < level.width() && scan.row_max + dy < level.height();
+  if (level.shift() > 0) {
+    const int sh = level.shift(), sw = level.stored_width();
+    const auto width = static_cast<unsigned>(level.width());
+    const auto height = static_cast<unsigned>(level.height());
+    for (size_t k = 0; k < scan.column.size(); ++k) {
+      const int c = scan.column[k] + dx, r = scan.row[k] + dy;
+      if (inside || (static_cast<unsigned>(c) < width && static_cast<unsigned>(r) < height))
+        sum += cells[(r >> sh) * sw + (c >> sh)];
+    }
+    return static_cast<double>(sum) / (255.0 * static_cast<double>(scan.column.size()));
+  }
+  const int shift = dy * level.width() + dx;
+  if (inside) {
     for (int index : scan.index) sum += cells[index + shift];
   } else {
     // Partly outside the stored box (common: the loop-closure window is wider than a submap).
@@ -161,7 +173,8 @@ struct Search {
 
 }  // namespace
 
-PrecomputationGrid::PrecomputationGrid(const ProbabilityGrid& grid, int depth, int pad) {
+PrecomputationGrid::PrecomputationGrid(const ProbabilityGrid& grid, int depth, int pad, int shift)
+    : shift_(shift) {
   const int w = 1 << depth;
   int i1, j1;
   grid.KnownBounds(&i0_, &j0_, &i1, &j1);
@@ -185,11 +198,30 @@ PrecomputationGrid::PrecomputationGrid(const ProbabilityGrid& grid, int depth, i
   for (int i = 0; i < width_; ++i)
     WindowMax(&rows[i], known_height, w, width_, &cells_[static_cast<size_t>(skip) * width_ + i],
               width_);
+  stored_width_ = width_;
+  if (shift_ == 0) return;
+  // One value per block: the maximum over its positions.
+  const int b = 1 << shift_;
+  stored_width_ = (width_ + b - 1) / b;
+  const int stored_height = (height_ + b - 1) / b;
+  std::vector<uint8_t> blocks(static_cast<size_t>(stored_width_) * stored_height, 0);
+  for (int j = 0; j < height_; ++j) {
+    uint8_t* row = &blocks[static_cast<size_t>(j >> shift_) * stored_width_];
+    const uint8_t* in = &cells_[static_cast<size_t>(j) * width_];
+    for (int i = 0; i < width_; ++i) row[i >> shift_] = std::max(row[i >> shift_], in[i]);
+  }
+  cells_ = std::move(blocks);
 }
 
 PrecomputationStack::PrecomputationStack(const ProbabilityGrid& grid, int max_depth) {
   const int pad = max_depth > 0 ? (1 << (max_depth - 1)) - 1 : 0;
-  for (int d = 0; d < max_depth; ++d) levels.emplace_back(grid, d, pad);
+  for (int d = 0; d < max_depth; ++d) levels.emplace_back(grid, d, pad, std::max(0, d - 4));
+}
+
+size_t PrecomputationStack::bytes() const {
+  size_t total = 0;
+  for (const PrecomputationGrid& level : levels) total += level.bytes();
+  return total;
 }
 
 std::optional<ScanMatch> MatchBranchAndBound(const ProbabilityGrid& grid,
@@ -201,7 +233,11 @@ std::optional<ScanMatch> MatchBranchAndBound(const ProbabilityGrid& grid,
   std::vector<DiscreteScan> scans = DiscretizeScans(grid, points, initial, options);
   for (DiscreteScan& scan : scans) scan.Index(stack.levels[0]);
   const int cells = static_cast<int>(std::ceil(options.linear_window / grid.resolution()));
-  const int depth = static_cast<int>(stack.levels.size()) - 1;
+  // The top level's blocks about as wide as the window's half: a deeper top level bounds every
+  // candidate by nearly the same maximum and prunes nothing more.
+  const int sized = static_cast<int>(std::ceil(std::log2(std::max(1, cells)))) + 1;
+  const int depth =
+      std::min({static_cast<int>(stack.levels.size()), std::max(1, options.depth), sized}) - 1;
   const int w = 1 << depth;
   const PrecomputationGrid& top = stack.levels[depth];
   std::vector<Candidate> candidates;

@@ -82,6 +82,8 @@ class LocalSlam {
   LocalResult Add(const core::LaserScan& scan, const RangeData& data,
                   const std::vector<core::Vec2>& match_points);
   void Finish() { submaps_.FinishAll(); }
+  // Frees the submaps' grids and echoes: after the last match against them.
+  void ReleaseSubmapData() { submaps_.ReleaseData(); }
 
   const ActiveSubmaps& submaps() const { return submaps_; }
   double match_seconds() const { return match_seconds_; }

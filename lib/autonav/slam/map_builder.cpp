@@ -3,6 +3,8 @@
 
 #include "autonav/slam/range_inserter.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace autonav::slam {
@@ -41,37 +43,57 @@ grid::Map ThresholdGrid(const ProbabilityGrid& grid, const MapOptions& options) 
 
 namespace {
 
-// The counting model: hits and beams-through per cell, each cell counted once per scan.
+// The counting model: hits and beams-through per cell, each cell counted once per scan. The
+// counters cover the box of what the scans reach (not a grown grid, four times larger), 16 bits
+// each (they saturate), and the once-per-scan test keeps a 16-bit scan stamp per cell: six bytes
+// a cell, for maps of hundreds of metres.
 grid::Map BuildRatioMap(const std::vector<RangeData>& scans, const std::vector<core::Pose2>& poses,
                         const MapOptions& options) {
   const size_t n = std::min(scans.size(), poses.size());
-  std::vector<RangeData> world;
-  core::Vec2 center = n == 0 ? core::Vec2{} : poses.front().position();
-  ProbabilityGrid frame(options.resolution, center);  // its geometry only
+  const double res = options.resolution;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool any = false;
+  auto cover = [&](const core::Vec2& p) {
+    if (!any) x0 = x1 = p.x, y0 = y1 = p.y, any = true;
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  };
   for (size_t k = 0; k < n; ++k) {
-    world.push_back(Transform(scans[k], poses[k]));
-    frame.GrowToInclude(world.back().origin);
-    for (const core::Vec2& p : world.back().returns) frame.GrowToInclude(p);
-    for (const core::Vec2& p : world.back().misses) frame.GrowToInclude(p);
+    const RangeData world = Transform(scans[k], poses[k]);
+    cover(world.origin);
+    for (const core::Vec2& p : world.returns) cover(p);
+    for (const core::Vec2& p : world.misses) cover(p);
   }
+  // The box's cells on the resolution's lattice (as a grid whose origin is the first pose would
+  // put them), one cell of slack on each side.
+  const core::Vec2 anchor = n == 0 ? core::Vec2{} : poses.front().position();
+  const double ox = anchor.x + (std::floor((x0 - anchor.x) / res) - 1) * res;
+  const double oy = anchor.y + (std::floor((y0 - anchor.y) / res) - 1) * res;
+  const int width = static_cast<int>(std::ceil((x1 - ox) / res)) + 2;
+  const int height = static_cast<int>(std::ceil((y1 - oy) / res)) + 2;
+  ProbabilityGrid frame = ProbabilityGrid::Box(res, {ox, oy}, width, height);
   const size_t cells = static_cast<size_t>(frame.width()) * frame.height();
-  std::vector<uint32_t> hits(cells, 0), misses(cells, 0), seen(cells, 0);
+  std::vector<uint16_t> hits(cells, 0), misses(cells, 0), seen(cells, 0);
   auto index = [&](int i, int j) { return static_cast<size_t>(j) * frame.width() + i; };
+  auto bump = [](uint16_t& c) { c = c == UINT16_MAX ? c : static_cast<uint16_t>(c + 1); };
   for (size_t k = 0; k < n; ++k) {
-    const auto scan_id = static_cast<uint32_t>(k + 1);
-    for (const core::Vec2& p : world[k].returns) {
+    const RangeData world = Transform(scans[k], poses[k]);
+    const auto stamp = static_cast<uint16_t>(k % UINT16_MAX + 1);
+    for (const core::Vec2& p : world.returns) {
       int i, j;
       frame.CellOf(p, &i, &j);
-      if (seen[index(i, j)] != scan_id) ++hits[index(i, j)], seen[index(i, j)] = scan_id;
+      if (!frame.InBounds(i, j) || seen[index(i, j)] == stamp) continue;
+      bump(hits[index(i, j)]);
+      seen[index(i, j)] = stamp;
     }
     auto miss = [&](int i, int j) {
-      if (!frame.InBounds(i, j) || seen[index(i, j)] == scan_id) return;
-      ++misses[index(i, j)];
-      seen[index(i, j)] = scan_id;
+      if (!frame.InBounds(i, j) || seen[index(i, j)] == stamp) return;
+      bump(misses[index(i, j)]);
+      seen[index(i, j)] = stamp;
     };
-    for (const core::Vec2& p : world[k].returns) TraceCells(frame, world[k].origin, p, miss);
-    for (const core::Vec2& p : world[k].misses) TraceCells(frame, world[k].origin, p, miss);
+    for (const core::Vec2& p : world.returns) TraceCells(frame, world.origin, p, miss);
+    for (const core::Vec2& p : world.misses) TraceCells(frame, world.origin, p, miss);
   }
+  seen = {};
   // Observed cells become known in the frame, at the two extremes, for ThresholdGrid to crop.
   for (int j = 0; j < frame.height(); ++j) {
     for (int i = 0; i < frame.width(); ++i) {

@@ -30,6 +30,7 @@ struct MapRefinementOptions {
   SurfaceRefineOptions surface_refine;
   double prior_sigma_translation = 0.03, prior_sigma_rotation = 0.01;
   double motion_sigma_translation = 0.02, motion_sigma_rotation = 0.01;
+  int threads = 1;  // nodes refined side by side (0: every hardware thread); the same result
 };
 
 // `poses` (global) are refined in place; `local` are the local SLAM poses of the same nodes (their

@@ -11,6 +11,7 @@
 
 #include <Eigen/Dense>
 
+#include "autonav/core/parallel.h"
 #include "autonav/core/stopwatch.h"
 
 namespace autonav::slam {
@@ -21,7 +22,9 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }  // namespace
 
 PoseGraph::PoseGraph(const PoseGraphOptions& options, const ActiveSubmaps& submaps)
-    : options_(options), submaps_(submaps) {}
+    : options_(options),
+      submaps_(submaps),
+      stacks_(options.search.depth, static_cast<size_t>(options.stack_budget_mb * 1e6)) {}
 
 bool PoseGraph::Sampled(double ratio) {
   // Deterministic sampling: every 1/ratio-th pair, without a random generator.
@@ -44,8 +47,8 @@ void PoseGraph::AddNode(double t, const core::Pose2& local, std::vector<core::Ve
           false, true, std::nullopt});
   }
   std::vector<std::pair<int, int>> pairs;
-  for (const auto& [s, stack] : stacks_)
-    if (stack && InReach(id, s, WidestReach())) pairs.push_back({id, s});
+  for (int s : finished_)
+    if (InReach(id, s, WidestReach())) pairs.push_back({id, s});
   SearchSampled(pairs, options_.max_searches_per_node, id);
   if (++nodes_since_optimization_ >= options_.optimize_every)
     Optimize(options_.optimizer.max_iterations, false);
@@ -157,10 +160,7 @@ double PoseGraph::Novelty(const core::Pose2& local) const {
 
 void PoseGraph::SubmapsFinished(const std::vector<int>& ids) {
   for (int s : ids) {
-    auto start = std::chrono::steady_clock::now();
-    stacks_[s] =
-        std::make_unique<PrecomputationStack>(submaps_.all()[s]->grid, options_.search.depth);
-    counts_.precompute_seconds += SecondsSince(start);
+    finished_.push_back(s);
     std::vector<std::pair<int, int>> pairs;
     for (int n = 0; n < static_cast<int>(nodes_.size()); ++n)
       if (InReach(n, s, WidestReach())) pairs.push_back({n, s});
@@ -192,10 +192,12 @@ void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int
   // Expected searches: min(sampling_ratio, cap / |pairs|) · Σ novelty.
   double ratio = options_.sampling_ratio;
   if (cap > 0) ratio = std::min(ratio, cap / static_cast<double>(pairs.size()));
+  std::vector<LoopSearch> searches;
   if (options_.drift_per_metre <= 0) {  // no gate: the whole window for every pair
     for (const auto& [n, s] : pairs)
       if (Sampled(ratio * nodes_[n].novelty))
-        SearchLoop(n, s, options_.search, options_.min_score, true, kInfinity);
+        searches.emplace_back(n, s, options_.search, options_.min_score, true, kInfinity);
+    RunSearches(&searches);
     return;
   }
   const int n_count = static_cast<int>(nodes_.size());
@@ -221,8 +223,20 @@ void PoseGraph::SearchSampled(const std::vector<std::pair<int, int>>& pairs, int
   for (const auto& [n, s] : reachable) {
     if (!Sampled(ratio * nodes_[n].novelty)) continue;
     const double distance = distance_of(n, s);
-    SearchLoop(n, s, DriftWindow(distance), options_.min_score, true, distance);
+    searches.emplace_back(n, s, DriftWindow(distance), options_.min_score, true, distance);
   }
+  RunSearches(&searches);
+}
+
+void PoseGraph::RunSearches(std::vector<LoopSearch>* searches) {
+  if (searches->empty()) return;
+  auto start = std::chrono::steady_clock::now();
+  // The matches read the graph as it was before any of them; their results join it in order, so
+  // the graph comes out the same for any thread count.
+  core::ParallelFor(searches->size(), options_.threads,
+                    [&](size_t k) { MatchLoop(&(*searches)[k]); });
+  for (const LoopSearch& search : *searches) CommitLoop(search);
+  counts_.search_seconds += SecondsSince(start);
 }
 
 BranchAndBoundOptions PoseGraph::DriftWindow(double distance) const {
@@ -283,26 +297,28 @@ std::optional<std::array<double, 9>> PoseGraph::LoopInformation(
   return sqrt_information;
 }
 
-void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& window,
-                           double min_score, bool needs_verification, double distance) {
+void PoseGraph::MatchLoop(LoopSearch* search) const {
+  const int node = search->node, submap = search->submap;
+  const BranchAndBoundOptions& window = search->window;
   // The dense pass's candidates are not filtered by reach before.
   if (!InReach(node, submap, Reach(window))) return;
   const PoseGraphNode& n = nodes_[node];
   const core::Pose2& s_global = submap_global_.at(submap);
-  auto start = std::chrono::steady_clock::now();
   const Submap& s = *submaps_.all()[submap];
   // The node's pose in the submap's grid (local SLAM frame of the submap).
   core::Pose2 initial = core::Compose(s.local_pose, core::Between(s_global, n.global));
-  ++counts_.searches;
+  search->result = LoopSearch::Result::kRejected;
   // The dense pass (no verification) starts close enough to know what the submap saw.
-  const bool clip = !needs_verification && options_.dense_known_only != 0;
+  const bool clip = !search->online && options_.dense_known_only != 0;
   std::vector<core::Vec2> seen;
   if (clip) seen = PointsOnKnownCells(s.grid, n.points, initial);
   const std::vector<core::Vec2>& points = clip ? seen : n.points;
   const int needed = clip ? options_.dense_min_points : 1;
-  std::optional<ScanMatch> match;
-  if (static_cast<int>(points.size()) >= needed)
-    match = MatchBranchAndBound(s.grid, *stacks_.at(submap), points, initial, min_score, window);
+  if (static_cast<int>(points.size()) < needed) return;
+  const std::shared_ptr<const PrecomputationStack> stack = stacks_.Get(submap, s.grid);
+  std::optional<ScanMatch> match =
+      MatchBranchAndBound(s.grid, *stack, points, initial, search->min_score, window);
+  if (!match) return;
   // An online window narrowed by DriftWindow must not hide a better match farther off: the whole
   // window's best would have been gated, and in a world of look-alike rooms the narrowed search
   // then accepted the near twin instead (an environment-2 map broke, ATE 0.012 -> 1.47 m). A
@@ -311,55 +327,71 @@ void PoseGraph::SearchLoop(int node, int submap, const BranchAndBoundOptions& wi
   BranchAndBoundOptions whole = options_.search;
   whole.linear_window =
       std::max(whole.linear_window, std::min(options_.max_linear_window, 2 * window.linear_window));
-  if (match && needs_verification &&
+  if (search->online &&
       (window.linear_window < whole.linear_window ||
        window.angular_window < whole.angular_window) &&
-      MatchBranchAndBound(s.grid, *stacks_.at(submap), points, initial, match->score + 1e-9,
-                          whole)) {
-    ++counts_.gated;
-    counts_.search_seconds += SecondsSince(start);
+      MatchBranchAndBound(s.grid, *stack, points, initial, match->score + 1e-9, whole)) {
+    search->result = LoopSearch::Result::kAliased;
     return;
   }
-  if (match && match->at_window_edge && options_.reject_window_edge != 0) {
-    ++counts_.at_edge;
-    counts_.search_seconds += SecondsSince(start);
+  if (match->at_window_edge && options_.reject_window_edge != 0) {
+    search->result = LoopSearch::Result::kAtEdge;
     return;
   }
-  if (match) {
-    Refinement fine = RefineScanPose(s.grid, points, match->pose, match->pose, options_.refine);
-    if (options_.surface != 0) PolishGridMatch(s.surface, points, options_.surface_refine, &fine);
-    // The dense pass's own window (dense_search) already bounds how far its matches may move a
-    // node, far below the metres an aliased room is off; the gate there only refused true
-    // closures of a map bent by more than drift_t between places already tied (options_).
-    const bool gated = needs_verification || options_.drift_dense != 0;
-    const core::Pose2 implied = core::Compose(s_global, core::Between(s.local_pose, fine.pose));
-    if (gated && !WithinDrift(node, submap, implied, distance)) {
-      ++counts_.gated;
-      counts_.search_seconds += SecondsSince(start);
-      return;
-    }
-    // The drift this closure shows: its correction beyond drift_translation per metre of graph.
-    double drift_rate = 0;
-    if (std::isfinite(distance)) {
-      const core::Pose2 d = core::Between(n.global, implied);
-      drift_rate = std::max(0.0, std::hypot(d.x, d.y) - options_.drift_translation) /
-                   std::max(distance, options_.drift_learn_distance);
-    }
-    const bool verified = !needs_verification || options_.verify_window <= 0;
-    Push({Constraint::Kind::kLoop, submap, node, core::Between(s.local_pose, fine.pose),
-          match->score, false, verified, LoopInformation(fine.match_hessian, s.local_pose.theta),
-          drift_rate});
-    ++counts_.accepted;
-    if (verified) {
-      ++counts_.verified;
-      LearnDrift(constraints_.back());
-    } else {
-      Verify(static_cast<int>(constraints_.size()) - 1);
-    }
-  } else {
+  search->fine = RefineScanPose(s.grid, points, match->pose, match->pose, options_.refine);
+  if (options_.surface != 0)
+    PolishGridMatch(s.surface, points, options_.surface_refine, &search->fine);
+  search->score = match->score;
+  search->result = LoopSearch::Result::kFound;
+}
+
+void PoseGraph::CommitLoop(const LoopSearch& search) {
+  using Result = LoopSearch::Result;
+  if (search.result == Result::kOutOfReach) return;
+  ++counts_.searches;
+  if (search.result == Result::kRejected) {
     ++counts_.rejected;
+    return;
   }
-  counts_.search_seconds += SecondsSince(start);
+  if (search.result == Result::kAliased) {
+    ++counts_.gated;
+    return;
+  }
+  if (search.result == Result::kAtEdge) {
+    ++counts_.at_edge;
+    return;
+  }
+  const int node = search.node, submap = search.submap;
+  const Submap& s = *submaps_.all()[submap];
+  const core::Pose2& s_global = submap_global_.at(submap);
+  // The dense pass's own window (dense_search) already bounds how far its matches may move a
+  // node, far below the metres an aliased room is off; the gate there only refused true
+  // closures of a map bent by more than drift_t between places already tied (options_).
+  const bool gated = search.online || options_.drift_dense != 0;
+  const core::Pose2 implied =
+      core::Compose(s_global, core::Between(s.local_pose, search.fine.pose));
+  if (gated && !WithinDrift(node, submap, implied, search.distance)) {
+    ++counts_.gated;
+    return;
+  }
+  // The drift this closure shows: its correction beyond drift_translation per metre of graph.
+  double drift_rate = 0;
+  if (std::isfinite(search.distance)) {
+    const core::Pose2 d = core::Between(nodes_[node].global, implied);
+    drift_rate = std::max(0.0, std::hypot(d.x, d.y) - options_.drift_translation) /
+                 std::max(search.distance, options_.drift_learn_distance);
+  }
+  const bool verified = !search.online || options_.verify_window <= 0;
+  Push({Constraint::Kind::kLoop, submap, node, core::Between(s.local_pose, search.fine.pose),
+        search.score, false, verified,
+        LoopInformation(search.fine.match_hessian, s.local_pose.theta), drift_rate});
+  ++counts_.accepted;
+  if (verified) {
+    ++counts_.verified;
+    LearnDrift(constraints_.back());
+  } else {
+    Verify(static_cast<int>(constraints_.size()) - 1);
+  }
 }
 
 bool PoseGraph::WithinDrift(int node, int submap, const core::Pose2& implied,
@@ -419,6 +451,7 @@ void PoseGraph::DenseSearch() {
     return best;
   };
   const long long before = counts_.accepted;
+  std::vector<LoopSearch> searches;
   const core::Pose2* last = nullptr;  // the last node searched
   for (int n = 0; n < static_cast<int>(nodes_.size()); ++n) {
     if (last != nullptr) {
@@ -430,8 +463,8 @@ void PoseGraph::DenseSearch() {
     last = &nodes_[n].global;
     // The nearest submaps first, at most dense_max_per_node of them.
     std::vector<std::pair<double, int>> near;
-    for (const auto& [s, stack] : stacks_) {
-      if (!stack || linked.count({n, s})) continue;
+    for (int s : finished_) {
+      if (linked.count({n, s})) continue;
       const double d2 = distance2(nodes_[n].global.position(), s);
       if (d2 <= near2) near.push_back({d2, s});
     }
@@ -440,8 +473,13 @@ void PoseGraph::DenseSearch() {
         static_cast<int>(near.size()) > options_.dense_max_per_node)
       near.resize(options_.dense_max_per_node);
     for (const auto& [d2, s] : near)
-      SearchLoop(n, s, options_.dense_search, options_.dense_min_score, false, kInfinity);
+      searches.emplace_back(n, s, options_.dense_search, options_.dense_min_score, false,
+                            kInfinity);
   }
+  // Grouped by submap, so that each submap's search pyramid is built once (StackCache).
+  std::stable_sort(searches.begin(), searches.end(),
+                   [](const LoopSearch& a, const LoopSearch& b) { return a.submap < b.submap; });
+  RunSearches(&searches);
   counts_.dense_accepted += counts_.accepted - before;
 }
 

@@ -13,6 +13,7 @@
 #include "autonav/slam/branch_and_bound_matcher.h"
 #include "autonav/slam/pose_graph_optimizer.h"
 #include "autonav/slam/scan_refiner.h"
+#include "autonav/slam/stack_cache.h"
 #include "autonav/slam/submaps.h"
 #include "autonav/slam/surface_model.h"
 
@@ -78,6 +79,9 @@ struct PoseGraphOptions {
   int dense_known_only = 1;
   int dense_min_points = 20;
   double outlier_threshold = 8;  // whitened error that marks a loop closure wrong
+  // Bytes of branch-and-bound pyramids kept (StackCache); the rest are rebuilt when needed.
+  double stack_budget_mb = 100;
+  int threads = 1;  // for the loop-closure searches (0: every hardware thread)
   // A match on the border of its search window is refused (ScanMatch::at_window_edge): the true
   // pose may lie beyond it, and aliased places put their wrong matches there. Judged against an
   // exact truth, nearly every wrong dense-pass closure of a maze exploration was one (1.0 m off
@@ -181,7 +185,6 @@ struct PoseGraphCounts {
   long long optimizations = 0;
   double search_seconds = 0;
   double optimize_seconds = 0;
-  double precompute_seconds = 0;
 };
 
 // Cartographer's global SLAM: the sparse pose graph of scan nodes and submaps, with intra-submap
@@ -209,6 +212,9 @@ class PoseGraph {
   const std::vector<PoseGraphNode>& nodes() const { return nodes_; }
   const std::vector<Constraint>& constraints() const { return constraints_; }
   const PoseGraphCounts& counts() const { return counts_; }
+  const StackCache& stacks() const { return stacks_; }
+  // Frees the search pyramids: after the last search, before the final map is drawn.
+  void ReleaseSearchData() { stacks_.Clear(); }
   // The optimised global pose of a submap (grown on first sight from the local→global estimate).
   core::Pose2 SubmapGlobal(int id) const { return submap_global_.at(id); }
   // Where a local-SLAM pose is in the global frame, by the newest submap's correction.
@@ -236,9 +242,32 @@ class PoseGraph {
   double DriftRate() const;
 
  private:
-  // `distance` is the pair's graph distance where it is known (the online search), else infinity.
-  void SearchLoop(int node, int submap, const BranchAndBoundOptions& window, double min_score,
-                  bool needs_verification, double distance);
+  // One loop-closure search of a (node, submap) pair: what to search, then what it found.
+  struct LoopSearch {
+    LoopSearch(int node_in, int submap_in, const BranchAndBoundOptions& window_in,
+               double min_score_in, bool online_in, double distance_in)
+        : node(node_in),
+          submap(submap_in),
+          window(window_in),
+          min_score(min_score_in),
+          online(online_in),
+          distance(distance_in) {}
+    int node = 0, submap = 0;
+    BranchAndBoundOptions window;
+    double min_score = 0;
+    bool online = true;  // needs verification and the whole-window check; the dense pass does not
+    double distance = std::numeric_limits<double>::infinity();  // through the graph, when known
+    enum class Result { kOutOfReach, kRejected, kAliased, kAtEdge, kFound };
+    Result result = Result::kOutOfReach;
+    double score = 0;
+    Refinement fine;  // the match in the submap's grid frame
+  };
+  // Matches every search (on options_.threads threads), then commits them in order.
+  void RunSearches(std::vector<LoopSearch>* searches);
+  // The matching part: reads the graph only, so searches can run side by side.
+  void MatchLoop(LoopSearch* search) const;
+  // Judges a match against the graph (drift gate) and adds it as a closure (to verify).
+  void CommitLoop(const LoopSearch& search);
   // Counts a verified closure's drift rate into the learned one.
   void LearnDrift(const Constraint& verified);
   // The whitening of a loop closure from its match's Hessian (see anisotropic_loops).
@@ -274,7 +303,8 @@ class PoseGraph {
   std::vector<PoseGraphNode> nodes_;
   std::vector<Constraint> constraints_;
   std::map<int, core::Pose2> submap_global_;
-  std::map<int, std::unique_ptr<PrecomputationStack>> stacks_;
+  std::vector<int> finished_;  // finished submaps, in the order they finished
+  mutable StackCache stacks_;
   // Indices into constraints_ of each node's and each submap's constraints.
   std::vector<std::vector<int>> constraints_by_node_, constraints_by_submap_;
   std::vector<std::pair<int, int>> submap_span_;  // first and last node inserted in each submap

@@ -29,6 +29,15 @@ ProbabilityGrid::ProbabilityGrid(double resolution, core::Vec2 center, int initi
       height_(initial_cells),
       cells_(static_cast<size_t>(initial_cells) * initial_cells, kUnknownValue) {}
 
+ProbabilityGrid ProbabilityGrid::Box(double resolution, core::Vec2 origin, int width, int height) {
+  ProbabilityGrid grid(resolution, origin, 1);
+  grid.origin_ = origin;
+  grid.width_ = std::max(1, width);
+  grid.height_ = std::max(1, height);
+  grid.cells_.assign(static_cast<size_t>(grid.width_) * grid.height_, kUnknownValue);
+  return grid;
+}
+
 void ProbabilityGrid::GrowToInclude(core::Vec2 p) {
   int i, j;
   CellOf(p, &i, &j);
@@ -84,6 +93,21 @@ void ProbabilityGrid::KnownBounds(int* i0, int* j0, int* i1, int* j1) const {
     }
   }
   if (*i1 <= *i0) *i0 = *j0 = *i1 = *j1 = 0;
+}
+
+void ProbabilityGrid::CropToKnown() {
+  FinishUpdate();
+  int i0, j0, i1, j1;
+  KnownBounds(&i0, &j0, &i1, &j1);
+  const int w = std::max(1, i1 - i0), h = std::max(1, j1 - j0);
+  std::vector<uint16_t> cells(static_cast<size_t>(w) * h, kUnknownValue);
+  for (int j = 0; j < j1 - j0; ++j)
+    std::copy_n(cells_.begin() + static_cast<std::ptrdiff_t>(Index(i0, j0 + j)), i1 - i0,
+                cells.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(j) * w));
+  cells_ = std::move(cells);
+  origin_ = {origin_.x + i0 * resolution_, origin_.y + j0 * resolution_};
+  width_ = w;
+  height_ = h;
 }
 
 std::vector<core::Vec2> PointsOnKnownCells(const ProbabilityGrid& grid,

@@ -42,6 +42,8 @@ std::vector<uint16_t> ComputeUpdateTable(float odds);
 class ProbabilityGrid {
  public:
   ProbabilityGrid(double resolution, core::Vec2 center, int initial_cells = 64);
+  // A grid of exactly width x height cells with its lower-left corner at `origin`.
+  static ProbabilityGrid Box(double resolution, core::Vec2 origin, int width, int height);
 
   double resolution() const { return resolution_; }
   core::Vec2 origin() const { return origin_; }
@@ -81,6 +83,10 @@ class ProbabilityGrid {
 
   // The smallest cell box holding every known cell: [i0, i1) x [j0, j1); empty when none is known.
   void KnownBounds(int* i0, int* j0, int* i1, int* j1) const;
+  // Shrinks the grid to KnownBounds (cells keep their world positions): a grown grid is mostly
+  // empty capacity, and a finished submap is never grown again.
+  void CropToKnown();
+  size_t bytes() const { return cells_.capacity() * sizeof(uint16_t); }
 
  private:
   size_t Index(int i, int j) const { return static_cast<size_t>(j) * width_ + i; }

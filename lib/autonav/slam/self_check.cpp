@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "autonav/core/parallel.h"
 #include "autonav/slam/correlative_matcher.h"
 #include "autonav/slam/likelihood_field.h"
 #include "autonav/slam/probability_grid.h"
@@ -85,24 +86,35 @@ SelfCheck CheckRevisits(const std::vector<RangeData>& scans, const std::vector<c
   search.linear_window = options.window;
   search.angular_window = options.angular_window;
   search.translation_cost = search.rotation_cost = 0;
-  std::vector<double> agreements, shifts;
-  for (int s = 0; s < samples; ++s) {
+  // Each place on its own (side by side), then counted in order.
+  struct Place {
+    bool compared = false;
+    double agreement = 1, shift = 0;
+  };
+  std::vector<Place> places(samples);
+  core::ParallelFor(samples, options.threads, [&](size_t s) {
     const int k = static_cast<int>((static_cast<long long>(s) * n) / samples);
-    ++check.sampled;
     const std::vector<int> others = OtherPasses(poses, travel, k, options);
-    if (static_cast<int>(others.size()) < options.min_neighbours) continue;
+    if (static_cast<int>(others.size()) < options.min_neighbours) return;
     const LikelihoodField field = FieldOf(scans, poses, poses[k].Apply(scans[k].origin), others);
     const std::vector<core::Vec2> points = AdaptiveVoxelFilter(scans[k].returns, {0.5, 200, 50});
     const ScanMatch best = MatchField(field, points, poses[k], search, 4);
     // A best pose on the window's border is an alias (a maze's next corridor), not a correction.
-    if (best.score < options.min_fit || best.at_window_edge) continue;
-    const double agreement = std::min(1.0, Score(field, points, poses[k]) / best.score);
+    if (best.score < options.min_fit || best.at_window_edge) return;
+    places[s] = {true, std::min(1.0, Score(field, points, poses[k]) / best.score),
+                 std::hypot(best.pose.x - poses[k].x, best.pose.y - poses[k].y)};
+  });
+  std::vector<double> agreements, shifts;
+  check.sampled = samples;
+  for (int s = 0; s < samples; ++s) {
+    if (!places[s].compared) continue;
+    const int k = static_cast<int>((static_cast<long long>(s) * n) / samples);
     ++check.compared;
-    agreements.push_back(agreement);
-    shifts.push_back(std::hypot(best.pose.x - poses[k].x, best.pose.y - poses[k].y));
-    if (agreement < options.agreement) ++check.disagreeing;
-    if (agreement < check.worst_agreement)
-      check.worst_agreement = agreement, check.worst = poses[k].position();
+    agreements.push_back(places[s].agreement);
+    shifts.push_back(places[s].shift);
+    if (places[s].agreement < options.agreement) ++check.disagreeing;
+    if (places[s].agreement < check.worst_agreement)
+      check.worst_agreement = places[s].agreement, check.worst = poses[k].position();
   }
   check.agreement_median = agreements.empty() ? 1 : Quantile(agreements, 0.5);
   check.shift_median = Quantile(shifts, 0.5);

@@ -33,6 +33,7 @@ struct SelfCheckOptions {
   double min_fit = 0.4;
   double agreement = 0.7;
   double max_disagreeing = 0.05;  // share of the compared nodes
+  int threads = 1;                // places checked side by side (0: every hardware thread)
 };
 
 struct SelfCheck {

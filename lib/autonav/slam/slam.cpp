@@ -15,6 +15,7 @@ SlamOptions SharedSurfaceOptions(SlamOptions options) {
   options.local.surface_refine = options.surface;
   options.global.surface_refine = options.surface;
   options.refinement.surface_refine = options.surface;
+  options.global.threads = options.refinement.threads = options.check.threads = options.threads;
   return options;
 }
 
@@ -56,6 +57,9 @@ void Slam::Finish() {
     graph_->DenseSearch();
     graph_->Optimize(options_.final_iterations, true);
   }
+  // Nothing is matched against the submaps any more.
+  graph_->ReleaseSearchData();
+  local_->ReleaseSubmapData();
   auto start = std::chrono::steady_clock::now();
   std::vector<core::Pose2> local;
   for (const PoseGraphNode& n : graph_->nodes()) {
@@ -112,7 +116,8 @@ void Slam::FillStats(core::Stats* stats) const {
   stats->Set("seconds_filter", filter_seconds_);
   stats->Set("seconds_local_match", local_->match_seconds());
   stats->Set("seconds_insert", local_->insert_seconds());
-  stats->Set("seconds_precompute", c.precompute_seconds);
+  stats->Set("seconds_precompute", graph_->stacks().build_seconds());
+  stats->Set("precomputed_stacks", graph_->stacks().builds());
   stats->Set("seconds_loop_search", c.search_seconds);
   stats->Set("seconds_optimize", c.optimize_seconds);
   stats->Set("seconds_map_refinement", refine_seconds_);

@@ -33,6 +33,9 @@ struct SlamOptions {
   // The point-to-line matcher's values, for every stage that uses it (local, loop, refinement).
   SurfaceRefineOptions surface;
   SelfCheckOptions check;
+  // Threads for the loop-closure searches, the map refinement and the check (0: one per hardware
+  // thread). The result is the same for any count.
+  int threads = 0;
 };
 
 // The whole SLAM run: local SLAM per scan, global SLAM per inserted node, a final optimisation,

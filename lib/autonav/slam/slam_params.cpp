@@ -122,6 +122,8 @@ const std::vector<Param>& Params() {
       {"loop_max_sigma",
        "anisotropic loop closures: sigma of a direction the match does not pin (m)",
        [](SlamOptions* o) { return &o->global.loop_max_sigma; }, 1e-3, 1e6},
+      {"stack_budget_mb", "loop closure: megabytes of search pyramids kept (the rest rebuilt)",
+       [](SlamOptions* o) { return &o->global.stack_budget_mb; }, 0, 1e6},
       {"dense_linear_window", "dense pass search window (m)",
        [](SlamOptions* o) { return &o->global.dense_search.linear_window; }, 0, 10},
       {"dense_angular_window", "dense pass search window (rad)",

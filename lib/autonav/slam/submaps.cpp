@@ -27,12 +27,25 @@ std::vector<int> ActiveSubmaps::Insert(const RangeData& data) {
     ++all_[id]->scans;
   }
   if (all_[active_.front()]->scans >= 2 * scans_per_submap_) {
-    all_[active_.front()]->finished = true;
-    all_[active_.front()]->field.reset();
+    Finish(all_[active_.front()].get());
     just_finished_.push_back(active_.front());
     active_.erase(active_.begin());
   }
   return inserted;
+}
+
+void ActiveSubmaps::Finish(Submap* submap) {
+  submap->finished = true;
+  submap->field.reset();
+  submap->grid.CropToKnown();
+}
+
+void ActiveSubmaps::ReleaseData() {
+  for (auto& submap : all_) {
+    submap->grid = ProbabilityGrid(submap->grid.resolution(), submap->grid.origin(), 1);
+    submap->surface = SurfaceModel();
+    submap->field.reset();
+  }
 }
 
 const Submap* ActiveSubmaps::matching() const {
@@ -42,8 +55,7 @@ const Submap* ActiveSubmaps::matching() const {
 void ActiveSubmaps::FinishAll() {
   just_finished_.clear();
   for (int id : active_) {
-    all_[id]->finished = true;
-    all_[id]->field.reset();
+    Finish(all_[id].get());
     just_finished_.push_back(id);
   }
   active_.clear();

@@ -51,8 +51,13 @@ class ActiveSubmaps {
   const std::vector<int>& just_finished() const { return just_finished_; }
   // Marks the active submaps finished (at the end of the run).
   void FinishAll();
+  // Frees every submap's grid and echoes (poses and ids stay): once nothing is matched any more.
+  void ReleaseData();
 
  private:
+  // Freezes a submap: its matching field goes, its grid shrinks to what it saw.
+  static void Finish(Submap* submap);
+
   int scans_per_submap_;
   double resolution_;
   double field_sigma_;

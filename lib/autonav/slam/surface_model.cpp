@@ -72,6 +72,27 @@ void SurfaceModel::Remove(const std::vector<core::Vec2>& points, core::Vec2 sens
   }
 }
 
+SurfaceModel::Saved SurfaceModel::Exclude(const std::vector<core::Vec2>& points,
+                                          core::Vec2 sensor) {
+  Saved saved;
+  saved.voxels = voxels_;
+  for (const core::Vec2& p : points) {
+    const std::int64_t key = Key(Floor(p.x / cell_), Floor(p.y / cell_));
+    auto it = cells_.find(key);
+    if (it == cells_.end()) continue;
+    bool seen = false;
+    for (const auto& [k, cell] : saved.cells) seen = seen || k == key;
+    if (!seen) saved.cells.emplace_back(key, it->second);
+  }
+  Remove(points, sensor);
+  return saved;
+}
+
+void SurfaceModel::Restore(Saved saved) {
+  for (auto& [key, cell] : saved.cells) cells_[key] = std::move(cell);
+  voxels_ = saved.voxels;
+}
+
 bool SurfaceModel::LocalLine(core::Vec2 q, core::Vec2 view, double radius, int min_points,
                              double max_flatness, core::Vec2* mean, core::Vec2* normal) const {
   const double r2 = radius * radius;

@@ -27,6 +27,14 @@ class SurfaceModel {
   // Takes back points added before (the same coordinates and sensor), e.g. a scan's own echoes
   // before the scan is matched against the rest.
   void Remove(const std::vector<core::Vec2>& points, core::Vec2 sensor);
+
+  // Removes points as Remove does and returns what Restore needs to put the model back bit for
+  // bit: every touched lookup cell as it was. Removing and adding the same points again leaves
+  // sums that differ in their last bits (floating point), so a model shared by runs that each
+  // take out their own scan would answer differently depending on the order of the runs.
+  struct Saved;
+  Saved Exclude(const std::vector<core::Vec2>& points, core::Vec2 sensor);
+  void Restore(Saved saved);
   bool empty() const { return voxels_ == 0; }
 
   // The line through the model's points within `radius` of q (their mean and unit normal), when
@@ -49,6 +57,14 @@ class SurfaceModel {
     int count;
     void UpdateMean() { mean_x = sum_x / count, mean_y = sum_y / count; }
   };
+
+ public:
+  struct Saved {
+    std::vector<std::pair<std::int64_t, std::vector<Voxel>>> cells;
+    long voxels = 0;
+  };
+
+ private:
   std::int64_t Key(long i, long j) const;
   std::vector<Voxel>* CellOf(core::Vec2 p, bool create);
   // The voxel of p in its cell, or cell->end().
