@@ -6,7 +6,7 @@ set -euo pipefail
 out=${1:-out/bench}
 here=$(dirname "$0")
 mkdir -p "$out/environment-1" "$out/compare" "$out/slam"
-python3 "$here/slam.py" "$out/slam" --reps 3
+python3 "$here/slam.py" "$out/slam"
 cat "$out/slam/slam.md"
 # Where an-slam and the Radish references disagree, which one the scans side with (docs/slam.md).
 python3 "$here/slam_arbiter.py" "$out/slam-arbiter"

@@ -66,10 +66,12 @@ def scan_times(log):
 
 def log_duration(times):
     """Real seconds a log spans, or None when its timestamps cannot say (all equal, wrapping, or
-    printed so coarsely that most scans share one)."""
-    if len(times) < 2 or any(b < a for a, b in zip(times, times[1:])):
+    printed so coarsely that most scans share one). A few scans a little out of order (Intel's
+    log has four) do not matter."""
+    if len(times) < 2 or len(set(times)) < 0.9 * len(times) or times[-1] <= times[0]:
         return None
-    if len(set(times)) < 0.9 * len(times):
+    backwards = [a - b for a, b in zip(times, times[1:]) if b < a]
+    if len(backwards) > 0.01 * len(times) or sum(backwards) > 0.01 * (times[-1] - times[0]):
         return None
     return times[-1] - times[0]
 
@@ -187,8 +189,31 @@ def fmt_rate(r):
     return f"{r['duration'] / r['cpu']:.0f}"
 
 
+def summary_table(real, replays, reference_fit):
+    """One row per log: the median over the seeds (and their range), beside the reference."""
+    md = ["| log | scans | ATE RMSE (m): median (range) | replay ATE (m) "
+          "| revisit fit median: an-slam / reference (m) | verdicts consistent | CPU (s) "
+          "| × real time | peak MiB |", "|" + " --- |" * 9]
+    replay = {r["log"]: r for r in replays}
+    for name in sorted({r["log"] for r in real}):
+        rs = [r for r in real if r["log"] == name]
+        ate = [float(r["slam"]["ate_rmse"]) for r in rs]
+        fit = statistics.median(float(r["fit"]["pose_median"]) for r in rs)
+        rate = [r["duration"] / r["cpu"] for r in rs if r["duration"] is not None]
+        rp = f"{float(replay[name]['slam']['ate_rmse']):.4f}" if name in replay else "–"
+        md.append(f"| {name} | {rs[0]['scans']} | {statistics.median(ate):.3f} "
+                  f"({min(ate):.3f}–{max(ate):.3f}) | {rp} | {fit:.4f} / "
+                  f"{float(reference_fit[name]['pose_median']):.4f} | "
+                  f"{sum(r['verdict'] == 'consistent' for r in rs)} of {len(rs)} | "
+                  f"{statistics.median(r['cpu'] for r in rs):.1f} | "
+                  f"{f'{statistics.median(rate):.0f}' if rate else 'n/a'} | "
+                  f"{max(r['mem'] for r in rs):.0f} |")
+    return md
+
+
 def tables(real, replays, sims, seeds, reference_fit):
-    md = [f"Real logs with fresh odometry noise, seeds {', '.join(map(str, seeds))} "
+    md = summary_table(real, replays, reference_fit) + [""]
+    md += [f"Real logs with fresh odometry noise, seeds {', '.join(map(str, seeds))} "
           "(`an-sim corrupt LOG --seed S --odom-origin zero`); ATE against the Radish reference. "
           "Revisit fit: median / RMS of `an-eval scans --revisits 30` (m; smaller fits the scans "
           "better), an-slam's poses beside the reference's. × real time: seconds of log per CPU "

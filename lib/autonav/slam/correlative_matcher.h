@@ -27,16 +27,12 @@ struct ScanMatch {
 struct CorrelativeOptions {
   // The base window, before LocalSlamOptions' growth with the odometry motion: ±0.1 m and
   // ±0.1 rad hold a few standard deviations of a typical per-scan odometry error (the Radish
-  // logs' noisy odometry: 4 cm and 0.03 rad), and cost a fifth of the old ±0.25 m / ±0.35 rad
-  // (measured: the same matches on the Radish and simulated logs, 40-60% less CPU).
+  // logs' noisy odometry: 4 cm and 0.03 rad) at a fifth of the cost of a ±0.25 m / ±0.35 rad
+  // window, with the same matches.
   double linear_window = 0.1;   // metres
   double angular_window = 0.1;  // radians
-  // Measured 2026-12-18: at 10 per square metre (10 % off at 0.1 m), local SLAM in the 2 m
-  // corridors of a maze (maze512-4-0 at 0.5 m cells) lagged 0.02-0.09 m a scan behind the
-  // odometry where the walls pin nothing along the corridor, and ten explorations mapped at
-  // 0.006-0.19 m (mean 0.077); at 25 (22 % off at 0.1 m) 0.005-0.094 m (mean 0.028), the random
-  // world 0.037 / 0.068 -> 0.009 / 0.029 m, ACES (8 seeds) mean 0.106 -> 0.103, the rest within
-  // the seed-to-seed scatter (docs/slam.md).
+  // The penalty holds the match to the odometry where the walls pin nothing, as along a bare
+  // corridor: much weaker, and local SLAM lags behind the odometry there scan after scan.
   double translation_cost = 25;     // per square metre
   double rotation_cost = 40;        // per square radian
   double min_angular_step = 0.004;  // radians; the step also follows the points' range

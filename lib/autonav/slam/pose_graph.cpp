@@ -240,8 +240,8 @@ void PoseGraph::RunSearches(std::vector<LoopSearch>* searches) {
 }
 
 BranchAndBoundOptions PoseGraph::DriftWindow(double distance) const {
-  // Measured 2026-12-18: a search of the whole window that finds nothing (most searches) cost
-  // 1 ms on environment-1 and was a third of the run.
+  // A search of the whole window that finds nothing (most searches) is the costly kind; where
+  // the graph is tied close by, the gate bounds the window and the search is small.
   BranchAndBoundOptions window = options_.search;
   window.linear_window = std::min(std::max(window.linear_window, options_.max_linear_window),
                                   options_.drift_translation + DriftRate() * distance);

@@ -43,10 +43,8 @@ struct PoseGraphOptions {
   // A node's share of those searches is its novelty: its motion since the previous node over
   // novelty_distance (or its turn over novelty_angle), at most 1. A log recorded at 5 Hz has
   // nodes 7 cm apart that see almost the same scan; searching each as fully as a node a metre on
-  // spent the run on repeated searches. 0 turns it off (every node counts fully).
-  // Measured 2026-12-17: 0.5 m / 20° runs the environment-1 sim log in 6.1 s instead of 9.5 s
-  // (22x real time) with the same ATE. It was off until the drift gate below: without it, the
-  // sparser search let an aliased closure break an environment-2 exploration (0.05 -> 0.55 m).
+  // spent the run on repeated searches. 0 turns it off (every node counts fully). It relies on
+  // the drift gate below: a sparser search otherwise lets look-alike rooms close wrongly.
   double novelty_distance = 0.5;      // m
   double novelty_angle = 0.35;        // rad (20°)
   RefineOptions refine{1, 1, 1, 30};  // sub-cell refinement of a loop-closure match
@@ -62,19 +60,13 @@ struct PoseGraphOptions {
   int dense_max_per_node = 6;     // the nearest submaps searched per node (0: all)
   // The dense pass searches a node only once the graph's poses have moved dense_node_step (or
   // turned dense_node_turn) since the last node it searched: a 5 Hz log has nodes 7 cm apart that
-  // see nearly the same scan, and searching each was a third of its run. 0: every node.
-  // Measured 2026-12-18: environment-2 seed 1 in 21.5 s instead of 24.2-25.6 s; the 12 dense
-  // simulated logs' mean ATE 0.0180 m (0.0181 before), 40 ACES and 12 Intel seeds within 0.1 mm
-  // (the Radish logs' nodes are 0.55-0.75 m apart: nearly all are searched still), the three
-  // environment-2 autonomy explorations 0.031 / 0.013 / 0.012 m as before. 0.4 m / 0.25 rad was
-  // faster still (19.0 s) but took one of those explorations from 0.031 to 0.048 m.
+  // see nearly the same scan, and searching each was a third of its run, for no accuracy. The
+  // Radish logs' nodes are 0.55-0.75 m apart: nearly all are searched still. 0: every node.
   double dense_node_step = 0.25, dense_node_turn = 0.15;  // m, rad
   // The dense pass matches only the node's echoes that fall on cells the submap has seen, at the
-  // node's current estimate (PointsOnKnownCells); at least dense_min_points of them. Measured
-  // 2026-12-18: with every echo, a node at the edge of a submap was pulled towards it by a few
-  // millimetres, and thousands of such closures shrank maps by 0.4-1 % (exact environment-1
-  // data: ATE 0.021 m, similarity scale 1.0040; clipped: 0.0048 m, 1.0008; environment-2
-  // autonomy explorations 0.087-0.146 -> 0.013-0.016 m). The online search is not clipped: its
+  // node's current estimate (PointsOnKnownCells); at least dense_min_points of them. With every
+  // echo, a node at the edge of a submap is pulled towards it by a few millimetres, and thousands
+  // of such closures shrink a map by 0.4-1 %. The online search is not clipped: its
   // estimate can be metres off, so which echoes the submap saw is not known there.
   int dense_known_only = 1;
   int dense_min_points = 20;
@@ -116,33 +108,24 @@ struct PoseGraphOptions {
   // for a correction of shift - drift_translation over its graph distance (at least
   // drift_learn_distance, so that a short way does not make a few centimetres of match noise a
   // large rate); the gate allows drift_learn_factor times the largest such rate, but at least
-  // drift_min_per_metre and at most drift_per_metre. Measured 2026-12-18 against the truth of 21
-  // logs: true online closures asked up to 2.3 %/m on the ACES logs (their noisy odometry), never
-  // more than drift_translation on the simulated ones, while the look-alike-room closures that
-  // fold environment-2 asked 3.4-4.9 %/m. One fixed rate cannot tell those apart in both; a rate
+  // drift_min_per_metre and at most drift_per_metre. True closures of a log with noisy odometry
+  // ask a few per cent per metre at most, while look-alike rooms 4 m apart ask more than that of
+  // a graph that drifted centimetres: one fixed rate cannot tell those apart in both, a rate
   // learned from the log's own closures can. drift_learn_factor = 0 turns learning off
   // (drift_per_metre throughout). The floor is what a log's first long loop gets, before any
-  // closure has shown a rate: at 2.5 %/m two of 16 fresh ACES seeds (13 and 14 of 9-24) were
-  // refused the closure that brings the robot back to its start, and ended 1.2 / 1.1 m off; at
-  // 3.5 %/m they map at 0.13 / 0.08 m and the other 22 ACES seeds, the Intel logs, environment-2
-  // (11 explorations), the 8room, maze and random worlds are unchanged (docs/slam.md). Since the
-  // sparse-log rule below, the Radish logs get drift_sparse_per_metre instead, so the floor now
-  // serves the dense (5 Hz) logs, where 2.5 and 3.5 %/m map alike.
+  // closure has shown a rate: too low, and the closure that brings the robot back to its start
+  // is refused.
   double drift_learn_factor = 2, drift_min_per_metre = 0.035, drift_learn_distance = 10;
   // A sparse log (at least drift_sparse_step metres of travel per node on average so far, as the
   // Radish logs' 0.55-0.75 m) gets drift_sparse_per_metre instead of the learned rate: its local
-  // SLAM drifts faster, and its first long loop comes before any closure can show that. Measured
-  // 2026-12-18: ACES seed 29 of 40 fresh odometry seeds needs 5-6 %/m there (2.10 m off with the
-  // learned gate); a fixed 6 %/m maps all 40 ACES and 12 Intel seeds as well or better, while the
-  // simulated 5 Hz logs (0.07-0.09 m per node), whose look-alike closures ask 3.4-4.9 %/m, keep
-  // the learned gate. drift_sparse_step = 0 turns this off.
+  // SLAM drifts faster, and its first long loop comes before any closure can show that. Dense
+  // (5 Hz) logs, 0.07-0.09 m per node, keep the learned gate. drift_sparse_step = 0 turns this
+  // off.
   double drift_sparse_step = 0.3, drift_sparse_per_metre = 0.06;
   double drift_rotation = 0.1, drift_rotation_per_metre = 0.01;  // rad, rad/m
-  // The gate on the dense pass too (1), or on the online search only (0). Measured 2026-12-17:
-  // on an ACES log with fresh odometry noise (seed 2) the dense pass's gate refused 29 true
-  // closures (of 53 it refused) between the start and its later visits, in a map bent by up to
-  // 0.9 m; without it 0.331 -> 0.274 m, the other ACES and Intel logs and environment-2 within
-  // 0.004 m.
+  // The gate on the dense pass too (1), or on the online search only (0). The dense pass's small
+  // window already bounds its corrections, and a gate there refuses the true closures a bent map
+  // needs most.
   int drift_dense = 0;
 };
 

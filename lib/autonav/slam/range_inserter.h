@@ -15,10 +15,8 @@ namespace autonav::slam {
 // `miss_margin` (m) stops the misses of a beam with an echo that far short of it. A wall crosses
 // the cells it lies in at random; a beam from elsewhere that passes through such a cell just in
 // front of the wall marks it free, so that only cells lying mostly behind the surface stay
-// occupied. Measured (2026-12-17): 0.05 m cut the forward pull of exact simulated scans against
-// other visits' maps from 1.1 to 0.66 cm, but on ACES it made SLAM's path shorter than the
-// reference's by 0.52% instead of 0.33%, and the ATE over four ACES and two Intel odometry seeds
-// did not improve on average; so an-slam leaves it at 0 (off).
+// occupied. It sharpens walls a little on exact simulated scans but shortens the trajectory on
+// real logs (their walls are rough), and gains nothing on average there; an-slam leaves it at 0.
 class RangeInserter {
  public:
   RangeInserter(double hit_probability, double miss_probability, double miss_margin = 0);
