@@ -105,6 +105,7 @@ void ProbabilityGrid::CropToKnown() {
     std::copy_n(cells_.begin() + static_cast<std::ptrdiff_t>(Index(i0, j0 + j)), i1 - i0,
                 cells.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(j) * w));
   cells_ = std::move(cells);
+  std::vector<size_t>().swap(updated_);  // a finished grid takes no more updates
   origin_ = {origin_.x + i0 * resolution_, origin_.y + j0 * resolution_};
   width_ = w;
   height_ = h;

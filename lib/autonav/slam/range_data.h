@@ -27,11 +27,8 @@ struct RangeOptions {
   double missing_ray_length = 5;  // how far a beam without an echo clears space
   // A run of at most this many beams without an echo, between two beams with echoes, is taken
   // for dropouts (a dark or shiny spot on a wall, not a window onto open space) and clears
-  // nothing (0: every miss clears). At 3 it mends logs that lose echoes (5 % lost: environment-1
-  // ATE 0.015 -> 0.006 m, an environment-2 exploration 0.18 -> 0.012 m) and helps ACES (8 seeds,
-  // mean 0.116 -> 0.106 m). It was off until the drift gate learned its rate: before, it broke
-  // two of three clean environment-2 explorations (0.013 -> 1.39 m, the look-alike rooms' fold),
-  // docs/slam.md.
+  // nothing (0: every miss clears). It mends logs that lose echoes, where every lost echo would
+  // otherwise clear a stretch of wall.
   int dropout_run = 3;
   // Two echoes of adjacent beams at most fill_gap apart lie on one surface, which is filled in
   // between them every fill_step (0: no fill). Sparse beams put a wall's echoes centimetres to

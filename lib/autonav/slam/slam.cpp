@@ -41,7 +41,10 @@ void Slam::AddScan(const core::LaserScan& scan) {
     graph_->AddNode(scan.t, local.pose, AdaptiveVoxelFilter(data.returns, options_.loop_filter),
                     local.submaps);
     graph_->SubmapsFinished(local_->submaps().just_finished());
-    data.fill = {};  // for the submaps only: the final map counts beams
+    // For the submaps only (the final map counts beams): freed, not just emptied.
+    std::vector<core::Vec2>().swap(data.fill);
+    data.returns.shrink_to_fit();
+    data.misses.shrink_to_fit();
     node_data_.push_back(std::move(data));
     node = static_cast<int>(node_data_.size()) - 1;
   }
