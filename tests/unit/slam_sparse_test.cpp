@@ -227,5 +227,30 @@ TEST(SelfCheck, ASecondLapOffByAFewDecimetresDisagreesWithTheFirst) {
   EXPECT_NE(wrong.Verdict().find("INCONSISTENT"), std::string::npos);
 }
 
+TEST(SelfCheck, AStepUnlikeTheOdometryIsAJump) {
+  const std::vector<Pose2> odometry = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}};
+  std::vector<Pose2> slam = {{0, 0, 0}, {1.05, 0, 0}, {2.05, 0, 0}, {3.05, 0.02, 0}};
+  const std::vector<double> times = {10, 11, 12, 13};
+  SelfCheck close;
+  CompareWithOdometry(times, odometry, slam, SelfCheckOptions{}, &close);
+  EXPECT_EQ(close.steps, 3);
+  EXPECT_EQ(close.jumps, 0);
+  EXPECT_NEAR(close.largest_step_translation, 0.05, 1e-9);
+  EXPECT_EQ(close.Verdict().find("worst at"), std::string::npos) << close.Verdict();
+  // The third scan 0.8 m off where the odometry put it: the steps into and out of it jump.
+  slam[2] = {2.05, 0.8, 0};
+  SelfCheck jumped;
+  CompareWithOdometry(times, odometry, slam, SelfCheckOptions{}, &jumped);
+  EXPECT_EQ(jumped.jumps, 2);
+  EXPECT_DOUBLE_EQ(jumped.largest_jump_t, 12);
+  EXPECT_NE(jumped.Verdict().find("2 of 3 steps jump away from the odometry"), std::string::npos)
+      << jumped.Verdict();
+  // A turn of 20° that the odometry did not see.
+  slam = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0.35}, {3, 0, 0.35}};
+  SelfCheck turned;
+  CompareWithOdometry(times, odometry, slam, SelfCheckOptions{}, &turned);
+  EXPECT_EQ(turned.jumps, 1);  // the step after it goes on 0.35 m aside: no jump
+}
+
 }  // namespace
 }  // namespace autonav::slam

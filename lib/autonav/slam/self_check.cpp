@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "autonav/core/parallel.h"
 #include "autonav/slam/correlative_matcher.h"
@@ -77,6 +78,26 @@ double Quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
+void CompareWithOdometry(const std::vector<double>& times, const std::vector<core::Pose2>& odometry,
+                         const std::vector<core::Pose2>& trajectory,
+                         const SelfCheckOptions& options, SelfCheck* check) {
+  double worst = -1;
+  for (size_t k = 1; k < std::min(odometry.size(), trajectory.size()); ++k) {
+    const core::Pose2 o = core::Between(odometry[k - 1], odometry[k]);
+    const core::Pose2 s = core::Between(trajectory[k - 1], trajectory[k]);
+    const double dt = std::hypot(o.x - s.x, o.y - s.y);
+    const double dr = std::abs(core::NormalizeAngle(o.theta - s.theta));
+    ++check->steps;
+    const bool jump = dt > options.jump_translation || dr > options.jump_rotation;
+    if (jump) ++check->jumps;
+    check->largest_step_translation = std::max(check->largest_step_translation, dt);
+    check->largest_step_rotation = std::max(check->largest_step_rotation, dr);
+    // The worst step: by how far it exceeds the jump bounds, the larger of the two.
+    const double badness = std::max(dt / options.jump_translation, dr / options.jump_rotation);
+    if (badness > worst) worst = badness, check->largest_jump_t = times[k];
+  }
+}
+
 SelfCheck CheckRevisits(const std::vector<RangeData>& scans, const std::vector<core::Pose2>& poses,
                         const std::vector<double>& travel, const SelfCheckOptions& options) {
   SelfCheck check;
@@ -145,6 +166,16 @@ std::string SelfCheck::Verdict() const {
   }
   text += "; " + std::to_string(unsure_matches) + " of " + std::to_string(matched) +
           " scan matches unsure";
+  if (steps == 0) {
+    text += "; no odometry to compare";
+  } else {
+    text += "; " + std::to_string(jumps) + " of " + std::to_string(steps) +
+            " steps jump away from the odometry (largest gaps " +
+            FormatFixed(largest_step_translation, 2) + " m, " +
+            FormatFixed(largest_step_rotation * 180 / std::numbers::pi, 1) + " deg";
+    if (jumps > 0) text += "; worst at t=" + FormatFixed(largest_jump_t, 3);
+    text += ")";
+  }
   return text;
 }
 
@@ -157,6 +188,10 @@ void SelfCheck::AddTo(core::Stats* stats) const {
   stats->Set("check_shift_median", shift_median);
   stats->Set("check_shift_p90", shift_p90);
   stats->Set("check_unsure_matches", unsure_matches);
+  stats->Set("check_odometry_steps", steps);
+  stats->Set("check_odometry_jumps", jumps);
+  stats->Set("check_odometry_largest_gap_m", largest_step_translation);
+  stats->Set("check_odometry_largest_gap_rad", largest_step_rotation);
 }
 
 }  // namespace autonav::slam

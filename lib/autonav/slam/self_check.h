@@ -33,6 +33,10 @@ struct SelfCheckOptions {
   double min_fit = 0.4;
   double agreement = 0.7;
   double max_disagreeing = 0.05;  // share of the compared nodes
+  // A step between consecutive scans that SLAM made so differently from the odometry (by more
+  // than these) is a jump: a wheel that slipped, or a scan match that went wrong.
+  double jump_translation = 0.5;  // m
+  double jump_rotation = 0.26;    // rad (15°)
   int threads = 1;                // places checked side by side (0: every hardware thread)
 };
 
@@ -47,6 +51,11 @@ struct SelfCheck {
   // From local SLAM: scans whose match was unsure (LocalResult::unsure).
   long long unsure_matches = 0;
   long long matched = 0;
+  // SLAM's steps against the odometry's (CompareWithOdometry); steps = 0: no odometry compared.
+  long long steps = 0;
+  long long jumps = 0;
+  double largest_step_translation = 0, largest_step_rotation = 0;  // m, rad: the largest gaps
+  double largest_jump_t = 0;  // time of the scan that ends the step most unlike the odometry
   bool consistent = true;
 
   // One line: the verdict and the figures behind it.
@@ -54,6 +63,12 @@ struct SelfCheck {
   // check_* entries for --stats.
   void AddTo(core::Stats* stats) const;
 };
+
+// Compares each step of `trajectory` (scan to scan) with the same step of `odometry` (one pose per
+// scan, the same scans) and fills the step and jump figures of `check`.
+void CompareWithOdometry(const std::vector<double>& times, const std::vector<core::Pose2>& odometry,
+                         const std::vector<core::Pose2>& trajectory,
+                         const SelfCheckOptions& options, SelfCheck* check);
 
 // `scans` (robot frame) at `poses`; `travel` is each node's distance along the trajectory.
 SelfCheck CheckRevisits(const std::vector<RangeData>& scans, const std::vector<core::Pose2>& poses,

@@ -48,7 +48,7 @@ void Slam::AddScan(const core::LaserScan& scan) {
     node_data_.push_back(std::move(data));
     node = static_cast<int>(node_data_.size()) - 1;
   }
-  scans_.push_back({scan.t, local.pose, node});
+  scans_.push_back({scan.t, local.pose, node, scan.robot_pose});
 }
 
 void Slam::Finish() {
@@ -80,6 +80,18 @@ void Slam::Finish() {
   check_ = CheckRevisits(node_data_, refined_, travel, options_.check);
   check_.unsure_matches = local_->unsure_matches();
   check_.matched = matched_;
+  if (!options_.local.no_odometry) {
+    const core::Trajectory trajectory = Trajectory();
+    std::vector<double> times;
+    std::vector<core::Pose2> odometry, poses;
+    for (size_t k = 0; k < scans_.size(); ++k) {
+      const auto& p = trajectory.poses[k];
+      times.push_back(scans_[k].t);
+      odometry.push_back(scans_[k].odometry);
+      poses.push_back({p.x, p.y, p.theta});
+    }
+    CompareWithOdometry(times, odometry, poses, options_.check, &check_);
+  }
   check_seconds_ = SecondsSince(start);
 }
 

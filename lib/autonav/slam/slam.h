@@ -66,6 +66,7 @@ class Slam {
     double t;
     core::Pose2 local;
     int node;  // the node at or before this scan, -1 before the first
+    core::Pose2 odometry;
   };
 
   SlamOptions options_;
