@@ -130,7 +130,11 @@ int main(int argc, char** argv) {
               " cells at " + FormatFixed(f.resolution) + " m");
     if (!f.poses.empty()) return ExitCode::kSuccess;
     if (result.check.consistent) {
-      tool.Info("check: " + result.check.Verdict());
+      // A jump away from the odometry leaves the map consistent but asks for a look.
+      if (result.check.jumps > 0)
+        tool.Warn("check: " + result.check.Verdict());
+      else
+        tool.Info("check: " + result.check.Verdict());
       return ExitCode::kSuccess;
     }
     tool.Warn("check: " + result.check.Verdict());

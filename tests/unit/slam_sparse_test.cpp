@@ -167,6 +167,34 @@ TEST(SparseHall, ScanMatchingHoldsOneMetreStepsInALargeOpenHall) {
   EXPECT_LT(slam.max_position, 0.15);
 }
 
+TEST(SparseHall, AHeadingTheOdometryNeverTurnedIsSearchedForAndReported) {
+  // The odometry reports a 23° turn that never happened (and is 23° off from then on): beyond
+  // the window the motion grows it to, so the match there scores poorly, is searched again in
+  // the widest window, and the step shows up as a jump away from the odometry.
+  const std::vector<Pose2> path = LoopPath(1.0, kPi / 4);
+  std::vector<core::LaserScan> scans = Scans(path, 1, true);
+  const size_t glitch = 20;
+  const Pose2 before = scans[glitch - 1].robot_pose;
+  for (size_t k = glitch; k < scans.size(); ++k) {
+    const Pose2 rel = core::Between(before, scans[k].robot_pose);
+    scans[k].robot_pose = scans[k].laser_pose =
+        core::Compose(core::Compose(before, Pose2{0, 0, 0.4}), rel);
+  }
+  SlamOptions options;
+  options.range.max_range = 80;
+  SlamResult result = RunSlam(scans, options);
+  const StepErrors slam = Compare(Poses(result.trajectory), path, false);
+  EXPECT_LT(slam.max_position, 0.15);
+  EXPECT_LT(slam.max_rotation, 0.5 * kPi / 180);
+  EXPECT_EQ(result.check.jumps, 1) << result.check.Verdict();
+  EXPECT_DOUBLE_EQ(result.check.largest_jump_t, scans[glitch].t);
+  // Without the gate the map turns 23° there and nothing says so.
+  options.local.poor_match_ratio = 0;
+  SlamResult blind = RunSlam(scans, options);
+  EXPECT_GT(Compare(Poses(blind.trajectory), path, false).max_position, 5.0);
+  EXPECT_EQ(blind.check.jumps, 0);
+}
+
 TEST(SparseHall, ALogWithoutOdometryIsMappedByScanMatchingAlone) {
   // Scans 0.1 m and at most 10° apart (a 10 Hz lidar on a robot at 1 m/s): without odometry the
   // motion between scans comes from the scans alone, from a constant-velocity guess.

@@ -34,6 +34,27 @@ core::Pose2 LocalSlam::Match(const core::Pose2& prediction, const core::Pose2& m
   }
   const Submap& submap = *submaps_.matching();
   ScanMatch coarse = MatchField(*submap.field, points, prediction, csm, options_.coarse_candidates);
+  const double usual = UsualScore();
+  bool poor = options_.poor_match_ratio > 0 && usual > 0 &&
+              coarse.score < options_.poor_match_ratio * usual;
+  if (poor) {
+    ++poor_;
+    CorrelativeOptions wide = csm;
+    wide.linear_window = std::max(csm.linear_window, options_.max_linear_window);
+    wide.angular_window = std::max(csm.angular_window, options_.max_angular_window);
+    wide.translation_cost /= 4;
+    wide.rotation_cost /= 4;
+    const ScanMatch wider =
+        MatchField(*submap.field, points, prediction, wide, options_.coarse_candidates);
+    // Taken only when it fits as scans usually do here: in a wide window, a merely better
+    // match of a scan that fits nowhere well is as likely a look-alike place.
+    if (wider.score > options_.better_match_ratio * coarse.score &&
+        wider.score >= options_.widened_match_ratio * usual) {
+      coarse = wider;
+      ++widened_;
+    }
+    poor = coarse.score < options_.poor_match_ratio * usual;
+  }
   if (coarse.at_window_edge) {
     // The best pose may lie beyond the window: look twice as far, and if the match is on that
     // border too, trust the prediction rather than a match that is no evidence.
@@ -58,7 +79,22 @@ core::Pose2 LocalSlam::Match(const core::Pose2& prediction, const core::Pose2& m
   }
   result->score = coarse.score;
   result->matched = true;
+  if (poor) {
+    result->unsure = true;
+    ++unsure_;
+  } else {
+    recent_scores_.push_back(coarse.score);
+    if (static_cast<int>(recent_scores_.size()) > options_.usual_score_scans)
+      recent_scores_.erase(recent_scores_.begin());
+  }
   return fine.pose;
+}
+
+double LocalSlam::UsualScore() const {
+  if (static_cast<int>(recent_scores_.size()) < options_.usual_score_scans) return 0;
+  std::vector<double> sorted = recent_scores_;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  return sorted[sorted.size() / 2];
 }
 
 bool LocalSlam::PassesMotionFilter(double t, const core::Pose2& pose) const {

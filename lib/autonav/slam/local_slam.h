@@ -51,6 +51,16 @@ struct LocalSlamOptions {
   double polish_max_turn = 0.03;  // rad
   MotionFilterOptions motion_filter;
   int min_match_points = 10;  // fewer echoes than this: trust odometry
+  // A match that scores below poor_match_ratio of the median of the last scans' scores is a poor
+  // one: the odometry may have slipped beyond the window, or the prior held the match to a wrong
+  // prediction. It is searched again in the widest window (max_linear_window, max_angular_window)
+  // under a prior twice as broad, and the wider match is taken when it scores better_match_ratio
+  // times as well and at least widened_match_ratio of the usual score (as well as scans fit
+  // here); a match still poor counts as unsure. 0: no gate.
+  double poor_match_ratio = 0.5;
+  double better_match_ratio = 1.5;
+  double widened_match_ratio = 0.8;
+  int usual_score_scans = 10;  // the scans whose median score is the usual one
   // A log without odometry (every scan at the same pose) is matched from a constant-velocity
   // prediction (the last matched motion again) in this window, under a broad prior around it.
   bool no_odometry = false;
@@ -88,9 +98,14 @@ class LocalSlam {
   const ActiveSubmaps& submaps() const { return submaps_; }
   double match_seconds() const { return match_seconds_; }
   long long unsure_matches() const { return unsure_; }
+  // Poor matches (poor_match_ratio) searched again, and those the wider search replaced.
+  long long poor_matches() const { return poor_; }
+  long long widened_matches() const { return widened_; }
   double insert_seconds() const { return insert_seconds_; }
 
  private:
+  // The median score of the last usual_score_scans matches, 0 before there are that many.
+  double UsualScore() const;
   core::Pose2 Match(const core::Pose2& prediction, const core::Pose2& motion,
                     const std::vector<core::Vec2>& points, LocalResult* result);
   bool PassesMotionFilter(double t, const core::Pose2& pose) const;
@@ -106,6 +121,8 @@ class LocalSlam {
   double last_inserted_t_ = 0;
   core::Pose2 last_inserted_pose_;
   long long unsure_ = 0;
+  long long poor_ = 0, widened_ = 0;
+  std::vector<double> recent_scores_;  // the last usual_score_scans scores, oldest first
   double match_seconds_ = 0;
   double insert_seconds_ = 0;
 };

@@ -117,6 +117,8 @@ void Slam::FillStats(core::Stats* stats) const {
   const PoseGraphCounts& c = graph_->counts();
   stats->Set("scans", static_cast<long long>(scans_.size()));
   stats->Set("scans_matched", matched_);
+  stats->Set("local_poor_matches", local_->poor_matches());
+  stats->Set("local_widened_matches", local_->widened_matches());
   stats->Set("nodes", static_cast<long long>(graph_->nodes().size()));
   stats->Set("submaps", static_cast<long long>(local_->submaps().all().size()));
   stats->Set("loop_searches", c.searches);
