@@ -79,7 +79,7 @@ def log_duration(times):
 def verdict(lines):
     for line in lines:
         if ": check: " in line:
-            return line.split(": check: ", 1)[1].split(":")[0]
+            return line.split(": check: ", 1)[1].split(":")[0].lower()
     return "none"
 
 
@@ -189,10 +189,20 @@ def fmt_rate(r):
     return f"{r['duration'] / r['cpu']:.0f}"
 
 
+def verdicts(runs):
+    """'3 consistent', '2 consistent, 1 doubtful', ..."""
+    counts = {}
+    for r in runs:
+        counts[r["verdict"]] = counts.get(r["verdict"], 0) + 1
+    order = ["consistent", "doubtful", "inconsistent"]
+    return ", ".join(f"{counts[v]} {v}" for v in sorted(counts, key=lambda v: (
+        order.index(v) if v in order else 9, v)))
+
+
 def summary_table(real, replays, reference_fit):
     """One row per log: the median over the seeds (and their range), beside the reference."""
     md = ["| log | scans | ATE RMSE (m): median (range) | replay ATE (m) "
-          "| revisit fit median: an-slam / reference (m) | verdicts consistent | CPU (s) "
+          "| revisit fit median: an-slam / reference (m) | verdicts | CPU (s) "
           "| × real time | peak MiB |", "|" + " --- |" * 9]
     replay = {r["log"]: r for r in replays}
     for name in sorted({r["log"] for r in real}):
@@ -204,7 +214,7 @@ def summary_table(real, replays, reference_fit):
         md.append(f"| {name} | {rs[0]['scans']} | {statistics.median(ate):.3f} "
                   f"({min(ate):.3f}–{max(ate):.3f}) | {rp} | {fit:.4f} / "
                   f"{float(reference_fit[name]['pose_median']):.4f} | "
-                  f"{sum(r['verdict'] == 'consistent' for r in rs)} of {len(rs)} | "
+                  f"{verdicts(rs)} | "
                   f"{statistics.median(r['cpu'] for r in rs):.1f} | "
                   f"{f'{statistics.median(rate):.0f}' if rate else 'n/a'} | "
                   f"{max(r['mem'] for r in rs):.0f} |")

@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
       "  an-slam intel.clf.gz -o intel.yaml --strict || echo 'the map failed its check'\n"
       "  an-slam intel.clf.gz --poses intel-truth.csv -o intel-reference.yaml\n"
       "  an-render intel.yaml --trajectory intel-poses.csv -o intel.png\n",
-      "with --strict: the map failed its own check (written all the same)");
+      "with --strict: the map failed its own check, INCONSISTENT (written all the same)");
   auto& app = tool.app();
   Flags f;
   app.add_option("logs", f.logs, "CARMEN logs of one run, in order")->required();
@@ -90,9 +90,10 @@ int main(int argc, char** argv) {
                  "same for any count")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
-  app.add_flag("--strict", f.strict,
-               "Exit 1 when the map fails its own check (its passes through one place disagree); "
-               "the map and trajectory are written all the same");
+  app.add_flag(
+      "--strict", f.strict,
+      "Exit 1 when the map fails its own check (INCONSISTENT: its passes through one place "
+      "disagree; DOUBTFUL only warns); the map and trajectory are written all the same");
   app.add_option("--param", f.params,
                  "Tuning parameter NAME=VALUE (repeatable):" + autonav::slam::SlamParamHelp());
 
@@ -138,6 +139,6 @@ int main(int argc, char** argv) {
       return ExitCode::kSuccess;
     }
     tool.Warn("check: " + result.check.Verdict());
-    return f.strict ? ExitCode::kNegative : ExitCode::kSuccess;
+    return f.strict && result.check.failed() ? ExitCode::kNegative : ExitCode::kSuccess;
   });
 }

@@ -253,6 +253,16 @@ TEST(SelfCheck, ASecondLapOffByAFewDecimetresDisagreesWithTheFirst) {
   EXPECT_FALSE(wrong.consistent) << wrong.Verdict();
   EXPECT_GT(wrong.disagreeing, wrong.compared / 2) << wrong.Verdict();
   EXPECT_NE(wrong.Verdict().find("INCONSISTENT"), std::string::npos);
+  EXPECT_TRUE(wrong.failed());
+  // Only a tenth of the second lap off: a few places disagree, the map is doubtful.
+  std::vector<Pose2> part = path;
+  for (size_t k = lap; k < lap + (path.size() - lap) / 10; ++k)
+    part[k] = core::Compose(Pose2{0.25, 0, 0.0175}, part[k]);
+  SelfCheck some = CheckRevisits(data, part, travel, SelfCheckOptions{});
+  EXPECT_FALSE(some.consistent) << some.Verdict();
+  EXPECT_TRUE(some.doubtful) << some.Verdict();
+  EXPECT_FALSE(some.failed());
+  EXPECT_NE(some.Verdict().find("DOUBTFUL"), std::string::npos);
 }
 
 TEST(SelfCheck, AStepUnlikeTheOdometryIsAJump) {

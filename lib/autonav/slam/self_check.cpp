@@ -141,6 +141,7 @@ SelfCheck CheckRevisits(const std::vector<RangeData>& scans, const std::vector<c
   check.shift_median = Quantile(shifts, 0.5);
   check.shift_p90 = Quantile(shifts, 0.9);
   check.consistent = check.disagreeing <= options.max_disagreeing * check.compared;
+  check.doubtful = !check.consistent && check.disagreeing <= options.max_doubtful * check.compared;
   return check;
 }
 
@@ -151,7 +152,7 @@ std::string SelfCheck::Verdict() const {
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     return std::string(buf);
   };
-  std::string text = consistent ? "consistent" : "INCONSISTENT";
+  std::string text = consistent ? "consistent" : doubtful ? "DOUBTFUL" : "INCONSISTENT";
   if (compared == 0) {
     text += ": no place was seen alike on two passes, nothing to compare";
   } else {
@@ -181,6 +182,9 @@ std::string SelfCheck::Verdict() const {
 
 void SelfCheck::AddTo(core::Stats* stats) const {
   stats->Set("check_consistent", static_cast<long long>(consistent ? 1 : 0));
+  stats->Set("check_verdict", std::string(consistent ? "consistent"
+                                          : doubtful ? "doubtful"
+                                                     : "inconsistent"));
   stats->Set("check_sampled", static_cast<long long>(sampled));
   stats->Set("check_compared", static_cast<long long>(compared));
   stats->Set("check_disagreeing", static_cast<long long>(disagreeing));

@@ -20,9 +20,10 @@ namespace autonav::slam {
 // fits (score at least `min_fit`: the other passes saw what this scan sees) and is not on the
 // window's border (an alias), the node agrees with them if its own pose scores at least `agreement`
 // of the best; the map is consistent while at most `max_disagreeing` of the compared nodes
-// disagree. Measured: on maps within 0.05-0.09 m of the Radish references at most 1 % of the
-// compared nodes disagree; on the same logs without loop closure 36-81 %. A node that no other pass
-// saw says nothing here: local SLAM's own trouble shows in its unsure matches.
+// disagree, doubtful up to `max_doubtful` (a few places where passes disagree by decimetres: look
+// at them), inconsistent beyond. On maps within 0.05-0.09 m of the Radish references at most a few
+// per cent of the compared nodes disagree; on the same logs without loop closure 36-81 %. A node
+// that no other pass saw says nothing here: local SLAM's own trouble shows in its unsure matches.
 struct SelfCheckOptions {
   int samples = 300;
   double revisit_gap = 10;  // m of travel
@@ -33,6 +34,7 @@ struct SelfCheckOptions {
   double min_fit = 0.4;
   double agreement = 0.7;
   double max_disagreeing = 0.05;  // share of the compared nodes
+  double max_doubtful = 0.15;
   // A step between consecutive scans that SLAM made so differently from the odometry (by more
   // than these) is a jump: a wheel that slipped, or a scan match that went wrong.
   double jump_translation = 0.5;  // m
@@ -57,6 +59,9 @@ struct SelfCheck {
   double largest_step_translation = 0, largest_step_rotation = 0;  // m, rad: the largest gaps
   double largest_jump_t = 0;  // time of the scan that ends the step most unlike the odometry
   bool consistent = true;
+  bool doubtful = false;  // not consistent, but within max_doubtful
+  // Whether --strict should fail: inconsistent beyond doubt.
+  bool failed() const { return !consistent && !doubtful; }
 
   // One line: the verdict and the figures behind it.
   std::string Verdict() const;
