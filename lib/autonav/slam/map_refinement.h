@@ -18,7 +18,9 @@ namespace autonav::slam {
 // every node against it (point-to-line, or Levenberg–Marquardt on the bicubic grid), and solves
 // for poses that fit both the refined poses (as priors) and the local motion (as edges).
 struct MapRefinementOptions {
-  int rounds = 3;
+  // One round does nearly all of it: further rounds move the Radish and replayed maps by a
+  // millimetre or two either way, the simulated ones slightly back, and each costs a tenth of a run.
+  int rounds = 1;
   double resolution = 0.05;
   double hit_probability = 0.75;
   double miss_probability = 0.4;

@@ -1,7 +1,7 @@
 image: map.pgm
 mode: trinary
 resolution: 0.1
-origin: [-8.076012617, -3.430586613, 0]
+origin: [-8.078375654, -3.431405383, 0]
 negate: 0
 occupied_thresh: 0.65
 free_thresh: 0.196
