@@ -7,7 +7,7 @@ Writes OUT/RUN/ (each run's folder, with index.html) and OUT/autonomy.md: per st
 (explore, slam, localize, analyze, plan, drive) and the final true distance to the goal.
 The an-* tools must be on PATH.
 
-usage: bench/autonomy.py OUT [--seeds 1,2,3] [--movingai ../shared/data/movingai/den011d.map]
+usage: bench/autonomy.py OUT [--seeds 1,2,3] [--movingai tests/data/movingai/den011d.map]
 """
 import argparse, os, subprocess, sys
 
@@ -41,7 +41,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("out")
     ap.add_argument("--seeds", default="1,2,3")
-    ap.add_argument("--movingai", default=os.path.join(ROOT, "../shared/data/movingai/den011d.map"))
+    ap.add_argument("--movingai", default=os.path.join(ROOT, "tests/data/movingai/den011d.map"))
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     runs = [(n, w, s, g, int(seed)) for n, w, s, g in WORLDS for seed in a.seeds.split(",")]

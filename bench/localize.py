@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """an-localize's figures (docs/localize.md): tracking, global localization, kidnapping and speed
-on the noisy Radish logs of ../shared/data/carmen (each NAME-noisy-*.clf.gz beside its
+on the noisy Radish logs of $AUTONAV_DATA/carmen (each NAME-noisy-*.clf.gz beside its
 NAME-truth.csv) and on a simulated exploration of maps/environment-1.yaml. Every figure is the
 median over --seeds seeds. Writes localize.md (the tables, with the exact commands) and the raw
 rows as localize.json to OUT_DIR.
@@ -13,6 +13,8 @@ The map of each log is built from its reference poses with
 The binaries come from PATH.
 """
 import argparse, glob, gzip, json, math, os, shlex, statistics, subprocess, sys
+
+from datadir import data_dir
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(here)
@@ -311,7 +313,7 @@ def simulated(work, seeds):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("out", nargs="?", default="out/bench/localize")
-    p.add_argument("--data", default=os.path.join(os.path.dirname(root), "shared", "data", "carmen"))
+    p.add_argument("--data", help="folder of the Radish logs (default: $AUTONAV_DATA/carmen)")
     p.add_argument("--maps", default="")
     p.add_argument("--seeds", type=int, default=5)
     p.add_argument("--offsets", type=int, default=20)
@@ -319,6 +321,7 @@ def main():
     argv = sys.argv[1:]
     extra = argv[argv.index("--") + 1:] if "--" in argv else []
     args = p.parse_args(argv[:argv.index("--")] if "--" in argv else argv)
+    args.data = args.data or data_dir("carmen")
     args.extra = extra
     if args.quick:
         args.seeds, args.offsets = 2, 5

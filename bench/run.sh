@@ -5,6 +5,9 @@
 set -euo pipefail
 out=${1:-out/bench}
 here=$(dirname "$0")
+# The Radish logs and MovingAI maps are not bundled: AUTONAV_DATA names their folder (carmen/,
+# movingai/); by default the project's data folder beside the checkout.
+export AUTONAV_DATA=${AUTONAV_DATA:-$(cd "$here/../.." && pwd)/shared/data}
 mkdir -p "$out/environment-1" "$out/compare" "$out/slam"
 python3 "$here/slam.py" "$out/slam"
 cat "$out/slam/slam.md"

@@ -26,6 +26,8 @@ The binaries (an-slam, an-eval, an-render, an-sim) come from PATH.
 """
 import argparse, glob, gzip, json, os, shlex, statistics, subprocess, sys, time
 
+from datadir import data_dir
+
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(here)
 REVISITS = "30"
@@ -261,13 +263,15 @@ def tables(real, replays, sims, seeds, reference_fit):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out", nargs="?", default="out/bench/slam")
-    ap.add_argument("--data", default=os.path.join(root, "..", "shared", "data", "carmen"))
-    ap.add_argument("--movingai", default=os.path.join(root, "..", "shared", "data", "movingai"))
+    ap.add_argument("--data", help="folder of the Radish logs (default: $AUTONAV_DATA/carmen)")
+    ap.add_argument("--movingai", help="folder of the MovingAI maps (default: $AUTONAV_DATA/movingai)")
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--first-seed", type=int, default=None)
     ap.add_argument("--sim-seeds", type=int, default=2)
     ap.add_argument("--threads", type=int, default=0)
     a = ap.parse_args()
+    a.data = a.data or data_dir("carmen")
+    a.movingai = a.movingai or data_dir("movingai")
     os.makedirs(a.out, exist_ok=True)
     first = a.first_seed if a.first_seed is not None else 100 + int(time.time()) % 90000
     seeds = list(range(first, first + a.seeds))

@@ -21,6 +21,7 @@ The binaries (an-slam, an-eval, an-sim) come from PATH.
 """
 import argparse, csv, math, os, statistics, sys
 
+from datadir import data_dir
 from slam import root, run, summary
 
 REVISITS = "30"
@@ -77,8 +78,9 @@ def part(name, rows):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out", nargs="?", default="out/bench/slam-arbiter")
-    ap.add_argument("--data", default=os.path.join(root, "..", "shared", "data", "carmen"))
+    ap.add_argument("--data", help="folder of the Radish logs (default: $AUTONAV_DATA/carmen)")
     a = ap.parse_args()
+    a.data = a.data or data_dir("carmen")
     os.makedirs(a.out, exist_ok=True)
     cases = []  # (label, log, estimate, reference)
     for name in ("intel", "aces"):

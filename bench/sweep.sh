@@ -6,10 +6,10 @@
 # and --jobs 2, checks that both give the same rows apart from the times and memory, and writes
 # OUT/summary.md. The an-* tools must be on PATH; run from the repository root.
 #
-#   bash bench/sweep.sh [OUT] [SCEN]     (defaults out/sweep, ../shared/data/movingai/den011d.map.scen)
+#   bash bench/sweep.sh [OUT] [SCEN]     (defaults out/sweep, tests/data/movingai/den011d.map.scen)
 set -euo pipefail
 out=${1:-out/sweep}
-scen=${2:-../shared/data/movingai/den011d.map.scen}
+scen=${2:-tests/data/movingai/den011d.map.scen}
 mkdir -p "$out"
 an-bench jobs --scen "$scen" --algo astar,jps,theta -o "$out/den.txt"
 an-bench jobs --pairs bench/pairs-environment-1.txt --algo astar,jps,theta,visgraph,smt \
