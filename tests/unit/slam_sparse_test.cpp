@@ -146,12 +146,6 @@ std::vector<Pose2> Poses(const core::Trajectory& t) {
   return out;
 }
 
-// an-slam's defaults with the whole range of the hall's 80 m lidar drawn into the map.
-SlamOptions WholeRange() {
-  SlamOptions options = WholeRange();
-  return options;
-}
-
 TEST(SparseHall, ScanMatchingHoldsOneMetreStepsInALargeOpenHall) {
   const std::vector<Pose2> path = LoopPath(1.0, kPi / 4);
   const std::vector<core::LaserScan> scans = Scans(path, 1, true);
@@ -162,7 +156,8 @@ TEST(SparseHall, ScanMatchingHoldsOneMetreStepsInALargeOpenHall) {
   EXPECT_GT(odo.max_rotation, 4 * kPi / 180);
   EXPECT_GT(odo.max_position, 1.0);
 
-  SlamOptions options = WholeRange();
+  SlamOptions options;
+  options.range.max_range = 80;  // the whole lidar range
   SlamResult result = RunSlam(scans, options);
   ASSERT_EQ(result.trajectory.poses.size(), path.size());
   EXPECT_FALSE(result.no_odometry);
@@ -185,7 +180,8 @@ TEST(SparseHall, AHeadingTheOdometryNeverTurnedIsSearchedForAndReported) {
     scans[k].robot_pose = scans[k].laser_pose =
         core::Compose(core::Compose(before, Pose2{0, 0, 0.4}), rel);
   }
-  SlamOptions options = WholeRange();
+  SlamOptions options;
+  options.range.max_range = 80;
   SlamResult result = RunSlam(scans, options);
   const StepErrors slam = Compare(Poses(result.trajectory), path, false);
   EXPECT_LT(slam.max_position, 0.15);
@@ -205,12 +201,14 @@ TEST(SparseHall, ALogWithoutOdometryIsMappedByScanMatchingAlone) {
   const std::vector<Pose2> path = LoopPath(0.1, 10 * kPi / 180);
   const std::vector<core::LaserScan> scans = Scans(path, 0, false);
   EXPECT_TRUE(HasNoOdometry(scans));
-  SlamOptions options = WholeRange();
+  SlamOptions options;
+  options.range.max_range = 80;
   SlamResult result = RunSlam(scans, options);
   ASSERT_EQ(result.trajectory.poses.size(), path.size());
   EXPECT_TRUE(result.no_odometry);
   // Without odometry the map frame is wherever the first scan is: compare after moving the first
-  // pose onto the truth's. The first steps start from a guess of no motion.
+  // pose onto the truth's.
+  // The first steps start from a guess of no motion.
   const StepErrors slam = Compare(Poses(result.trajectory), path, true);
   EXPECT_LT(slam.max_rotation, 0.5 * kPi / 180);
   EXPECT_LT(slam.max_translation, 0.1);

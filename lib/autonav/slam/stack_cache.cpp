@@ -6,6 +6,12 @@
 #include "autonav/core/stopwatch.h"
 
 namespace autonav::slam {
+namespace {
+
+size_t BytesOf(const PrecomputationStack& stack) { return stack.bytes(); }
+
+}  // namespace
+
 StackCache::StackCache(int depth, size_t budget) : depth_(depth), budget_(budget) {}
 
 std::shared_ptr<const PrecomputationStack> StackCache::Get(int id, const ProbabilityGrid& grid) {
@@ -32,7 +38,7 @@ std::shared_ptr<const PrecomputationStack> StackCache::Get(int id, const Probabi
   build_seconds_ += seconds;
   auto it = index_.find(id);
   if (it != index_.end() && it->second->bytes == 0) {
-    it->second->bytes = stack->bytes();
+    it->second->bytes = BytesOf(*stack);
     bytes_ += it->second->bytes;
   }
   // Drop the least recently used beyond the budget, but never one still being built or this one.
