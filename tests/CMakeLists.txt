@@ -69,6 +69,16 @@ if(Python3_Interpreter_FOUND)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/badinput/matrix.py
                      --bin ${CMAKE_BINARY_DIR}/bin --tool ${tool})
   endforeach()
+  # Hardening (hardening/test_*.py, docs/reliability.md): hostile files, faults, interruptions
+  # and limits; each script asserts exit status, message, no leftovers and no surviving child.
+  file(GLOB hardening_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/hardening
+       CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hardening/test_*.py)
+  foreach(script ${hardening_tests})
+    string(REGEX REPLACE "^test_(.*)\\.py$" "\\1" case ${script})
+    add_test(NAME hardening/${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hardening/${script}
+                     ${CMAKE_BINARY_DIR}/bin)
+  endforeach()
   add_test(NAME badinput/every-tool
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/badinput/matrix.py
                    --bin ${CMAKE_BINARY_DIR}/bin --check-tools)
