@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   tool.AddMapLimit();
 
   return tool.Run(argc, argv, [&] {
+    tool.CheckPaths(autonav::io::MapInputPaths(map_path, "the map"), {{"-o", output}});
     auto started = std::chrono::steady_clock::now();
     options.Validate();
     autonav::grid::Map map = autonav::io::ReadMap(map_path, tool.max_cells());

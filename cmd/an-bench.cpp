@@ -120,6 +120,9 @@ int main(int argc, char** argv) {
   summary->add_option("-o,--output", f.output, "Markdown; - for stdout")->capture_default_str();
 
   return tool.Run(argc, argv, [&] {
+    std::vector<io::NamedPath> inputs;
+    for (const std::string& in : f.inputs) inputs.push_back({"the input " + in, in});
+    tool.CheckPaths(inputs, {{"-o", f.output}});
     if (jobs->parsed()) return Jobs(tool, f);
     if (run->parsed()) return Run(tool, f);
     if (merge->parsed()) return Merge(tool, f);

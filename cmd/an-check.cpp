@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   tool.AddMapLimit();
 
   return tool.Run(argc, argv, [&] {
+    std::vector<autonav::io::NamedPath> inputs = autonav::io::MapInputPaths(map_path, "the map");
+    inputs.push_back({"the plan", plan_path});
+    tool.CheckPaths(inputs, {});
     if (!start_text.empty()) options.start = autonav::app::ParsePoint(start_text, "--start");
     if (!goal_text.empty()) options.goal = autonav::app::ParsePoint(goal_text, "--goal");
     options.unknown_blocks = unknown == "obstacle";

@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
   flags.Register(tool.app());
 
   return tool.Run(argc, argv, [&] {
+    tool.CheckPaths({{"the obstacles", flags.obstacles_path}}, {{"-o", flags.output}});
     autonav::smt::EncodeOptions options = flags.Resolve();
     autonav::io::InputFile in(flags.obstacles_path);
     autonav::core::Obstacles obstacles = autonav::io::ReadObstacles(in.stream(), in.name());

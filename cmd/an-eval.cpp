@@ -160,6 +160,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   return tool.Run(argc, argv, [&] {
+    tool.CheckPaths({{"the estimate", f.estimate}, {"the truth", f.truth}},
+                    {{"-o", f.output}, {"--transform-out", f.transform_out}});
     if (traj->parsed()) return Trajectory(tool, f);
     if (scans->parsed()) return Scans(tool, f);
     return Map(tool, f);

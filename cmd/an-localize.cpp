@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
   tool.AddMapLimit();
 
   return tool.Run(argc, argv, [&] {
+    std::vector<io::NamedPath> inputs = io::MapInputPaths(map_path, "the map");
+    inputs.push_back({"the log", log_path});
+    tool.CheckPaths(inputs, {{"-o", output}, {"--particles-out", particles_path}});
     flags.Finish();
     autonav::grid::Map map = io::ReadMap(map_path, tool.max_cells());
     io::CarmenLogInput in(log_path);

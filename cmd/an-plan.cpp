@@ -283,6 +283,13 @@ int main(int argc, char** argv) {
   flags.Register(tool.app());
   tool.AddMapLimit();
   return tool.Run(argc, argv, [&] {
+    std::vector<autonav::io::NamedPath> inputs =
+        autonav::io::MapInputPaths(flags.map_path, "the map");
+    inputs.push_back({"--obstacles", flags.obstacles_path});
+    inputs.push_back({"--scen", flags.scen_path});
+    tool.CheckPaths(inputs, {{"-o", flags.output},
+                             {"--per-query", flags.per_query_path},
+                             {"--explain", flags.explain_path}});
     return flags.scen_path.empty() ? RunQuery(tool, flags) : RunScenario(tool, flags);
   });
 }

@@ -72,6 +72,13 @@ int main(int argc, char** argv) {
     std::vector<autonav::render::PlanSpec> trajectory_specs;
     for (size_t k = 0; k < trajectory_texts.size(); ++k)
       trajectory_specs.push_back(TrajectorySpec(trajectory_texts[k], static_cast<int>(k)));
+    std::vector<autonav::io::NamedPath> inputs = autonav::io::MapInputPaths(map_path, "the map");
+    inputs.push_back({"--obstacles", obstacles_path});
+    inputs.push_back({"--highlight", highlight_path});
+    inputs.push_back({"--particles", particles_path});
+    for (const auto& spec : specs) inputs.push_back({"--plan", spec.path});
+    for (const auto& spec : trajectory_specs) inputs.push_back({"--trajectory", spec.path});
+    tool.CheckPaths(inputs, {{"-o", output}});
     autonav::grid::Map map = autonav::io::ReadMap(map_path, tool.max_cells());
     std::optional<autonav::core::Obstacles> obstacles;
     if (!obstacles_path.empty()) obstacles = autonav::io::ReadObstaclesFile(obstacles_path);

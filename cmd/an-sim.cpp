@@ -223,6 +223,10 @@ int main(int argc, char** argv) {
 
   return tool.Run(argc, argv, [&] {
     CLI::App* sub = explore->parsed() ? explore : follow->parsed() ? follow : corrupt;
+    std::vector<io::NamedPath> inputs = io::MapInputPaths(f.world, "the world");
+    inputs.push_back({"the plan", f.plan});
+    inputs.push_back({"the log", f.log});
+    tool.CheckPaths(inputs, {{"-o", f.output}, {"--truth", f.truth}});
     sim::SimFlags& flags = sub == explore  ? f.explore_sim
                            : sub == follow ? f.follow_sim
                                            : f.corrupt_sim;

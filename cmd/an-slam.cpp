@@ -98,6 +98,11 @@ int main(int argc, char** argv) {
                  "Tuning parameter NAME=VALUE (repeatable):" + autonav::slam::SlamParamHelp());
 
   return tool.Run(argc, argv, [&] {
+    std::vector<autonav::io::NamedPath> inputs{{"--poses", f.poses}};
+    for (const std::string& log : f.logs) inputs.push_back({"the log " + log, log});
+    tool.CheckPaths(inputs, {{"-o", f.output},
+                             {"the map image of -o", autonav::io::MapImagePath(f.output)},
+                             {"--trajectory", f.trajectory}});
     autonav::slam::SlamOptions options;
     SetParams(f, &options);
     std::vector<autonav::core::LaserScan> scans = ReadLogs(tool, f);

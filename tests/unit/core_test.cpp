@@ -1,6 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "autonav/core/cleanup.h"
+
 #include "autonav/core/format.h"
 #include "autonav/core/geometry.h"
 
@@ -52,6 +60,56 @@ TEST(GeometryTest, RectInflateAndContain) {
   EXPECT_EQ(r, (Rect{0.5, 0.5, 2.5, 3.5}));
   EXPECT_TRUE(r.Contains({0.5, 1}));
   EXPECT_FALSE(r.ContainsStrictly({0.5, 1}));
+}
+
+}  // namespace
+}  // namespace autonav::core
+
+namespace autonav::core {
+namespace {
+
+// The signal handler, in a forked child (it ends the process): its registered temporary is
+// removed and its registered child killed, and it exits 128 + the signal.
+TEST(SignalCleanupTest, ATerminatedRunRemovesItsTemporariesAndKillsItsChildren) {
+  const std::string temp = ::testing::TempDir() + "/autonav_cleanup_test.tmp";
+  std::remove(temp.c_str());
+  int pipe_fds[2];
+  ASSERT_EQ(pipe(pipe_fds), 0);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    InstallSignalCleanup();
+    FILE* f = std::fopen(temp.c_str(), "w");
+    if (f) std::fclose(f);
+    RegisterTemp(temp);
+    const pid_t sleeper = fork();
+    if (sleeper == 0) {
+      setpgid(0, 0);
+      execlp("sleep", "sleep", "30", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    setpgid(sleeper, sleeper);
+    RegisterChild(sleeper, true);
+    (void)!write(pipe_fds[1], &sleeper, sizeof sleeper);
+    raise(SIGTERM);
+    _exit(0);  // not reached: the handler exits
+  }
+  pid_t sleeper = 0;
+  ASSERT_EQ(read(pipe_fds[0], &sleeper, sizeof sleeper), static_cast<ssize_t>(sizeof sleeper));
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_NE(access(temp.c_str(), F_OK), 0);  // removed
+  // The sleeper was killed (it is the test's grandchild: reaped by init, so poll for it).
+  bool gone = false;
+  for (int k = 0; k < 200 && !gone; ++k) {
+    gone = kill(sleeper, 0) != 0;
+    if (!gone) usleep(10000);
+  }
+  EXPECT_TRUE(gone);
+  close(pipe_fds[0]);
+  close(pipe_fds[1]);
 }
 
 }  // namespace

@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "autonav/app/tool.h"
 #include "autonav/core/error.h"
@@ -177,6 +180,97 @@ TEST(OutputFileTest, DevicesAreWrittenInPlace) {
   struct stat st;
   ASSERT_EQ(stat("/dev/null", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode));  // not replaced by a regular file
+}
+
+// A fresh folder under the test's temporary folder, empty.
+std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/autonav_" + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> Names(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(OutputBatchTest, EveryOutputAppearsAtTheBatchsCommit) {
+  const std::string dir = FreshDir("batch_commit");
+  OutputBatch batch;
+  {
+    OutputFile a(dir + "/a.txt"), b(dir + "/b.txt");
+    a.stream() << "a";
+    b.stream() << "b";
+    a.Commit();
+    b.Commit();
+  }
+  EXPECT_EQ(Names(dir).size(), 2u);  // the two temporaries, nothing in place yet
+  EXPECT_FALSE(std::filesystem::exists(dir + "/a.txt"));
+  batch.Commit();
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"a.txt", "b.txt"}));
+  EXPECT_EQ(ReadAll(dir + "/b.txt"), "b");
+}
+
+TEST(OutputBatchTest, AnUncommittedBatchLeavesNothing) {
+  const std::string dir = FreshDir("batch_discard");
+  {
+    OutputBatch batch;
+    OutputFile a(dir + "/a.txt");
+    a.stream() << "a";
+    a.Commit();
+    // A later output fails: the run ends with an error and the batch is never committed.
+  }
+  EXPECT_TRUE(Names(dir).empty());
+}
+
+TEST(OutputFileTest, ALongLegalNameStillGetsATemporary) {
+  const std::string dir = FreshDir("long_name");
+  const std::string name(254, 'n');
+  OutputFile out(dir + "/" + name);
+  out.stream() << "x";
+  out.Commit();
+  EXPECT_EQ(Names(dir), std::vector<std::string>{name});
+}
+
+TEST(CheckDistinctPathsTest, OutputsThatAreOneFileAreRefused) {
+  const std::string dir = FreshDir("distinct");
+  { std::ofstream(dir + "/in.csv") << "x"; }
+  std::filesystem::create_directories(dir + "/sub");
+  EXPECT_EQ(ErrorOf([&] {
+              CheckDistinctPaths({}, {{"-o", dir + "/m.pgm"}, {"--trajectory", dir + "/m.pgm"}});
+            }),
+            dir + "/m.pgm: given as both -o and --trajectory; each output needs a file of its own");
+  EXPECT_NE(ErrorOf([&] {
+              CheckDistinctPaths({}, {{"-o", dir + "/x"}, {"--stats", dir + "/sub/../x"}});
+            }).find("given as both -o and --stats"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf([&] {
+              CheckDistinctPaths({{"the map", dir + "/in.csv"}}, {{"-o", dir + "/in.csv"}});
+            }),
+            dir + "/in.csv: -o would overwrite the input the map");
+  // Different files, stdout, devices and absent options are fine.
+  EXPECT_EQ(ErrorOf([&] {
+              CheckDistinctPaths({{"the map", dir + "/in.csv"}, {"--poses", ""}},
+                                 {{"-o", dir + "/a"},
+                                  {"--stats", "-"},
+                                  {"--trajectory", "-"},
+                                  {"x", "/dev/null"},
+                                  {"y", "/dev/null"},
+                                  {"z", ""}});
+            }),
+            "");
+}
+
+TEST(ReadAllTest, AFileBeyondTheLimitIsRefused) {
+  const std::string dir = FreshDir("read_limit");
+  { std::ofstream(dir + "/big") << std::string((1 << 20) + 1, 'x'); }
+  EXPECT_EQ(ErrorOf([&] { ReadAll(dir + "/big", 1 << 20); }),
+            dir + "/big: larger than 1 MiB, the limit for this input");
+  EXPECT_EQ(ReadAll(dir + "/big", 2 << 20).size(), (1u << 20) + 1);
 }
 
 TEST(StreamReaderTest, ParamsAndScanLogsReadFromStreams) {

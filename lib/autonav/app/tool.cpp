@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "autonav/app/checks.h"
+#include "autonav/core/cleanup.h"
 #include "autonav/core/format.h"
 #include "autonav/io/files.h"
 #include "autonav/io/stats_json.h"
@@ -52,16 +53,22 @@ int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body
     std::cerr << name_ << ": error: " << OneLine(e.what()) << " (see --help)\n";
     return static_cast<int>(core::ExitCode::kBadInput);
   }
+  // An interrupted run removes its temporaries (and kills its children) before it ends.
+  core::InstallSignalCleanup();
+  // Every output of the run is renamed into place at the end, together, or none is.
+  io::OutputBatch outputs;
   try {
     if (!stats_path_.empty()) stats_out_.emplace(stats_path_);
     core::ExitCode code = body();
     CommitStats();
+    outputs.Commit();
     return static_cast<int>(code);
   } catch (const core::Error& e) {
     std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
     if (e.code() != core::ExitCode::kBadInput) {
       try {
         CommitStats();  // a solver without an answer still ran: its statistics stay
+        outputs.Commit();
       } catch (const core::Error&) {
         // the first error is the one reported
       }
@@ -74,6 +81,12 @@ int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body
     std::cerr << name_ << ": error: internal error: " << OneLine(e.what()) << "\n";
     return static_cast<int>(core::ExitCode::kBadInput);
   }
+}
+
+void Tool::CheckPaths(const std::vector<io::NamedPath>& inputs,
+                      std::vector<io::NamedPath> outputs) const {
+  outputs.push_back({"--stats", stats_path_});
+  io::CheckDistinctPaths(inputs, outputs);
 }
 
 void Tool::Info(const std::string& line) const {

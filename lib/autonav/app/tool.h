@@ -40,6 +40,11 @@ class Tool {
   // Parses argv, runs `body`, and returns the process exit status.
   int Run(int argc, char** argv, const std::function<core::ExitCode()>& body);
 
+  // Refuses, before any work, outputs that are one file or that overwrite an input
+  // (io::CheckDistinctPaths); --stats is added to `outputs`.
+  void CheckPaths(const std::vector<io::NamedPath>& inputs,
+                  std::vector<io::NamedPath> outputs) const;
+
   // A summary line on stderr, unless --quiet.
   void Info(const std::string& line) const;
   // "an-X: warning: ..." on stderr, unless --quiet.

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "autonav/core/error.h"
@@ -143,13 +144,33 @@ PgmImage MapToImage(const grid::Map& map) {
   return image;
 }
 
-void WriteMap(const std::string& yaml_path, const grid::Map& map) {
+std::string MapImagePath(const std::string& yaml_path) {
   std::string base = yaml_path;
   size_t dot = base.rfind('.');
   size_t slash = base.rfind('/');
   if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) base.resize(dot);
-  std::string pgm_path = base + ".pgm";
-  std::string pgm_name = pgm_path.substr(slash == std::string::npos ? 0 : slash + 1);
+  return base + ".pgm";
+}
+
+std::vector<NamedPath> MapInputPaths(const std::string& path, const std::string& role) {
+  std::vector<NamedPath> paths{{role, path}};
+  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".map") == 0) return paths;
+  try {
+    std::ifstream in(path);
+    if (!in) return paths;
+    const MapYaml yaml = ParseMapYaml(in, path);
+    if (!yaml.image.empty())
+      paths.push_back({"the image of " + role, JoinPath(DirName(path), yaml.image)});
+  } catch (const std::exception&) {
+    // ReadMap reports it
+  }
+  return paths;
+}
+
+void WriteMap(const std::string& yaml_path, const grid::Map& map) {
+  const std::string pgm_path = MapImagePath(yaml_path);
+  const size_t slash = pgm_path.rfind('/');
+  const std::string pgm_name = pgm_path.substr(slash == std::string::npos ? 0 : slash + 1);
   OutputFile pgm(pgm_path);
   WritePgm(pgm.stream(), MapToImage(map));
   OutputFile yaml(yaml_path);

@@ -3,8 +3,10 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "autonav/grid/map.h"
+#include "autonav/io/files.h"
 #include "autonav/io/pgm.h"
 
 namespace autonav::io {
@@ -34,6 +36,14 @@ grid::Map MapFromImage(const MapYaml& yaml, const PgmImage& image);
 // ending in ".map", a MovingAI grid with `movingai_cell` metres per cell.
 grid::Map ReadMap(const std::string& path, long long max_cells = kDefaultMaxCells,
                   double movingai_cell = 1.0);
+
+// The image WriteMap writes beside `yaml_path`: its base name with ".pgm".
+std::string MapImagePath(const std::string& yaml_path);
+
+// The files a map input is read from, for io::CheckDistinctPaths: the path and, for a YAML map
+// whose image field can be read, its image (resolved against the YAML's folder). Never throws:
+// a broken map is reported by ReadMap.
+std::vector<NamedPath> MapInputPaths(const std::string& path, const std::string& role);
 
 // Writes `yaml_path` and its image (same base name, ".pgm") atomically: 0 occupied, 254 free,
 // 205 unknown, trinary mode.
