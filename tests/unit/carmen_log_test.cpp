@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "autonav/core/error.h"
+#include "autonav/io/files.h"
 #include "error_of.h"
 
 namespace autonav::io {
@@ -174,6 +175,35 @@ TEST(CarmenLogTest, MalformedLinesNameTheirLine) {
             }).find("x.log:1: ROBOTLASER1: 15 fields, expected at least 24"),
             std::string::npos);
   EXPECT_EQ(ErrorOf([] { ParseText("SOMETHING else entirely\nNEFF\n"); }), "");
+}
+
+TEST(CarmenLogTest, ACountThatDisagreesWithItsReadingsIsRefused) {
+  // Three readings, pose, odometry, timestamp, host, logger timestamp: right as it is...
+  const std::string tail = " 1 2 0 1 2 0 5.0 host 5.1\n";
+  EXPECT_EQ(ErrorOf([&] { ParseText("FLASER 3 1 2 3" + tail); }), "");
+  EXPECT_EQ(ErrorOf([&] { ParseText("FLASER 3 1 2 3 1 2 0 1 2 0 5.0\n"); }), "");  // no host
+  // ...and with the count one too small or too large, every later field would shift.
+  EXPECT_EQ(ErrorOf([&] { ParseText("FLASER 2 1 2 3" + tail); }),
+            "x.log:1: FLASER: 10 fields after the 2 readings, expected 7 or 9 (with host and "
+            "logger timestamp): a count disagrees with its readings");
+  EXPECT_NE(ErrorOf([&] {
+              ParseText("FLASER 4 1 2 3 4" + tail + "FLASER 4 1 2 3" + tail);
+            }).find("x.log:2: FLASER: 8 fields after the 4 readings"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] {
+              ParseText("RAWLASER1 0 0 1 0.5 8 0 0 2 1 2 0 3 4 5 6\n");
+            }).find("x.log:1: RAWLASER1: 4 fields after the 2 readings and their remissions"),
+            std::string::npos);
+}
+
+TEST(CarmenLogTest, ASubnormalReadingIsANumber) {
+  EXPECT_EQ(ErrorOf([] { ParseText("FLASER 3 1e-320 2 3 1 2 0 1 2 0 5.0 host 5.1\n"); }), "");
+}
+
+TEST(CarmenLogTest, ALineBeyondTheLimitIsRefusedWithoutReadingItAll) {
+  std::string huge = "FLASER 3 " + std::string(kMaxLineBytes + 10, '1');
+  EXPECT_EQ(ErrorOf([&] { ParseText("# first\n" + huge); }),
+            "x.log:2: line longer than 16 MiB, the limit for one line");
 }
 
 TEST(CarmenLogTest, FlaserBeamSpacing) {

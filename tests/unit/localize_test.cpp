@@ -462,7 +462,9 @@ TEST(LocalizerTest, ANanRangeIsAnError) {
   std::string log = RoomLog();
   const size_t at = log.find("FLASER 61 ");
   ASSERT_NE(at, std::string::npos);
-  log.replace(at, 10, "FLASER 61 nan ");
+  // The first reading becomes nan (the count and the readings still agree).
+  const size_t first_end = log.find(' ', at + 10);
+  log.replace(at + 10, first_end - (at + 10), "nan");
   const std::string e = LocalizeError(TrackingOptions(), kData + "room.yaml", log);
   EXPECT_NE(e.find("run.clf:"), std::string::npos) << e;
   EXPECT_NE(e.find("is not a number: 'nan'"), std::string::npos) << e;

@@ -26,7 +26,9 @@ bool ParseDouble(const std::string& text, double* value) {
   char* end = nullptr;
   errno = 0;
   double v = std::strtod(begin, &end);
-  if (end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v)) return false;
+  // ERANGE is also underflow: a valid subnormal such as 1e-320 (or a tinier value, read as 0) is a
+  // number; only an overflow to infinity is not.
+  if (end == begin || *end != '\0' || !std::isfinite(v)) return false;
   // strtod accepts hex floats and leading blanks; artifacts never contain them.
   if (text.find_first_of("xXpP \t") != std::string::npos) return false;
   *value = v;

@@ -130,7 +130,7 @@ void CheckCsvField(const std::string& what, const std::string& text) {
 std::vector<ResultRow> ReadResults(std::istream& in, const std::string& source) {
   std::vector<ResultRow> rows;
   std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
+  for (int n = 1; ReadLine(in, &line, source, n); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     size_t b = line.find_first_not_of(" \t");
     if (b == std::string::npos || line[b] == '#' || line == ResultHeader()) continue;

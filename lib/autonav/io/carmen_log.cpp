@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/io/carmen_log.h"
+#include "autonav/io/files.h"
 
 #include <unistd.h>
 #include <zlib.h>
@@ -103,7 +104,7 @@ void CarmenLogReader::Fail(const std::string& what) const {
 }
 
 bool CarmenLogReader::Next(CarmenMessage* message) {
-  while (std::getline(in_, text_)) {
+  while (ReadLine(in_, &text_, source_, line_ + 1)) {
     ++line_;
     if (!text_.empty() && text_.back() == '\r') text_.pop_back();
     SplitFields(text_, &fields_);
@@ -142,10 +143,23 @@ class CarmenLogReader::Fields {
               std::to_string(count - 1) + " (" + layout + ")");
     }
   }
+  // A line whose count disagrees with its readings would shift every later field (timestamps
+  // read from ranges, a map of the wrong size): the fields after position `fixed` must be
+  // exactly `bare`, or `bare` + 2 where the logger added its host and timestamp.
+  void Exactly(size_t fixed, size_t bare, const std::string& what) const {
+    const size_t have = r_.fields_.size();
+    if (have == fixed + bare || have == fixed + bare + 2) return;
+    const long after = static_cast<long>(have) - static_cast<long>(fixed);
+    r_.Fail(name_ + ": " + std::to_string(after) + " fields after " + what + ", expected " +
+            std::to_string(bare) + " or " + std::to_string(bare + 2) +
+            " (with host and logger timestamp): a count disagrees with its readings");
+  }
   double Number(size_t k) const {
     const std::string_view f = r_.fields_[k];
     double v = 0;
     auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+    // from_chars calls an underflow (a subnormal such as 1e-320) out of range; it is a number.
+    if (ec == std::errc::result_out_of_range && core::ParseDouble(std::string(f), &v)) return v;
     if (ec != std::errc() || end != f.data() + f.size() || !std::isfinite(v)) {
       r_.Fail(name_ + ": field " + std::to_string(k) + " is not a number: '" + std::string(f) +
               "'");
@@ -213,6 +227,7 @@ void CarmenLogReader::ParseFlaser(const Fields& f, core::LaserScan* s) const {
   f.Need(2, "num_readings");
   const size_t n = f.Count(1);
   f.Need(2 + n + 7, std::to_string(n) + " ranges, laser pose, odometry pose, timestamp");
+  f.Exactly(2 + n, 7, "the " + std::to_string(n) + " readings");
   f.Ranges(2, n, s);
   s->start_angle = -std::numbers::pi / 2;
   s->angular_resolution = FlaserAngularResolution(n);
@@ -234,6 +249,7 @@ void CarmenLogReader::ParseLaser1(const Fields& f, bool robot, core::LaserScan* 
   const size_t k = 10 + n + f.Count(9 + n);  // the first field after the remissions
   f.Need(k + (robot ? 12 : 1),
          robot ? "laser pose, robot pose, tv rv forward side turn, timestamp" : "timestamp");
+  f.Exactly(k, robot ? 12 : 1, "the " + std::to_string(n) + " readings and their remissions");
   s->start_angle = f.Number(2);
   s->fov = f.Number(3);
   s->angular_resolution = f.Number(4);

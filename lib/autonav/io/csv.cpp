@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/io/csv.h"
+#include "autonav/io/files.h"
 
 #include <cmath>
 #include <istream>
@@ -38,7 +39,7 @@ void CsvReader::Fail(const std::string& what) const {
 }
 
 bool CsvReader::ReadLine(std::string* line) {
-  while (std::getline(in_, *line)) {
+  while (io::ReadLine(in_, line, source_, line_ + 1)) {
     ++line_;
     if (!Trim(*line).empty()) return true;
   }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/io/formula_header.h"
+#include "autonav/io/files.h"
 
 #include <cmath>
 #include <istream>
@@ -30,7 +31,7 @@ std::string FormatFormulaHeader(const FormulaHeader& h) {
 FormulaHeader ReadFormulaHeader(std::istream& in, const std::string& source) {
   std::string line;
   int line_no = 0;
-  while (std::getline(in, line)) {
+  while (ReadLine(in, &line, source, line_no + 1)) {
     ++line_no;
     if (line.rfind(kPrefix, 0) == 0) break;
   }

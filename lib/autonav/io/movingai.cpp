@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/io/movingai.h"
+#include "autonav/io/files.h"
 
 #include <istream>
 #include <sstream>
@@ -35,7 +36,7 @@ grid::Map ReadMovingAiMap(std::istream& in, const std::string& source, double ce
   int line_no = 0;
   long long width = -1, height = -1;
   auto fail = [&](const std::string& what) { throw core::InputError(source, line_no, what); };
-  while (std::getline(in, line)) {
+  while (ReadLine(in, &line, source, line_no + 1)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
@@ -67,7 +68,7 @@ grid::Map ReadMovingAiMap(std::istream& in, const std::string& source, double ce
     }
   };
   for (long long row = 0; row < height; ++row) {
-    if (!std::getline(in, line)) {
+    if (!ReadLine(in, &line, source, line_no + 1)) {
       fail("truncated map: expected " + std::to_string(height) + " rows, got " +
            std::to_string(row));
     }

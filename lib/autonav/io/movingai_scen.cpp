@@ -58,7 +58,7 @@ Scenario ReadMovingAiScen(std::istream& in, const std::string& source) {
   scenario.source = source;
   std::string line;
   int line_no = 0;
-  while (std::getline(in, line)) {
+  while (ReadLine(in, &line, source, line_no + 1)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;

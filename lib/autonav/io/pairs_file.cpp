@@ -14,7 +14,7 @@ namespace autonav::io {
 std::vector<PairsQuery> ReadPairs(std::istream& in, const std::string& source) {
   std::vector<PairsQuery> queries;
   std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
+  for (int n = 1; ReadLine(in, &line, source, n); ++n) {
     std::istringstream fields(line);
     std::vector<std::string> f;
     for (std::string w; fields >> w;) f.push_back(w);
