@@ -10,6 +10,7 @@
 
 #include "autonav/core/error.h"
 #include "autonav/io/rational.h"
+#include "autonav/io/rational_algebraic.h"
 #include "autonav/io/rational_poly.h"
 #include "autonav/io/smt_response.h"
 
@@ -250,6 +251,109 @@ TEST(SmtResponseTest, SkipsZ3WarningsAndSuccess) {
   SmtResponse r = Parse("success\nWARNING: something odd (ignored)\nsat\n((x 1))\n");
   EXPECT_EQ(r.answer, SmtAnswer::kSat);
   EXPECT_EQ(r.answer_line, 3);
+}
+
+TEST(RealAlgebraicTest, SignsOfPolynomialsAreExact) {
+  RealAlgebraic root2 = *RealAlgebraic::Root(RationalPoly({-2, 0, 1}), 2);  // sqrt(2)
+  EXPECT_FALSE(root2.IsRational());
+  EXPECT_EQ(root2.Sign(), 1);
+  EXPECT_EQ(root2.SignOf(RationalPoly({-2, 0, 1})), 0);
+  EXPECT_EQ(root2.SignOf(RationalPoly({-4, 0, 0, 0, 1})), 0);  // x^4 - 4, another multiple
+  mpq_class nearest;  // the double nearest sqrt(2) is above it
+  ASSERT_TRUE(ParseRational("1.4142135623730951454746218587388284504413604736328125", &nearest));
+  EXPECT_EQ(root2.SignOf(RationalPoly({mpq_class(-nearest), 1})), -1);
+  EXPECT_EQ(root2.ToDouble(), std::sqrt(2.0));
+  // -sqrt(2), 1 + sqrt(2), 3 sqrt(2) and 1 / sqrt(2), by the polynomials they are roots of.
+  RealAlgebraic minus = root2.Negated(), plus = root2.Plus(1), times = root2.Times(3);
+  RealAlgebraic inverse = root2.Inverse();
+  EXPECT_EQ(minus.ToDouble(), -std::sqrt(2.0));
+  EXPECT_EQ(plus.SignOf(RationalPoly({-1, -2, 1})), 0);
+  EXPECT_EQ(plus.Sign(), 1);
+  EXPECT_EQ(times.SignOf(RationalPoly({-18, 0, 1})), 0);
+  EXPECT_EQ(inverse.SignOf(RationalPoly({-1, 0, 2})), 0);
+  EXPECT_EQ(inverse.Sign(), 1);
+  EXPECT_EQ(root2.Times(-1).ToDouble(), -std::sqrt(2.0));
+  // Rational roots are found as such.
+  RealAlgebraic half = *RealAlgebraic::Root(RationalPoly({-1, 0, 4}), 2);
+  ASSERT_TRUE(half.IsRational());
+  EXPECT_EQ(half.rational(), mpq_class(1, 2));
+  EXPECT_EQ(RealAlgebraic::RootIn(RationalPoly({-1, 0, 1}), -1, true, 1, false)->rational(), 1);
+  EXPECT_FALSE(RealAlgebraic::RootIn(RationalPoly({-1, 0, 1}), -1, false, 1, false));
+  // The open end on another root: the root inside is found, and its interval moves off it.
+  RationalPoly p({0, -2, 0, 1});  // x (x^2 - 2)
+  RealAlgebraic inside = *RealAlgebraic::RootIn(p, 0, true, 2, true);
+  EXPECT_EQ(inside.ToDouble(), std::sqrt(2.0));
+  EXPECT_EQ(inside.SignOf(RationalPoly::X()), 1);
+}
+
+TEST(SmtResponseTest, ExactValuesBooleansAndText) {
+  std::string big = "1" + std::string(400, '0');
+  SmtResponse r = Parse("sat\n((x " + big + ") (p true) (q false) (y (/ 1 3)))\n");
+  EXPECT_EQ(*r.Find("x")->number, INFINITY);
+  EXPECT_EQ(r.Find("x")->exact->rational(), mpq_class(mpz_class(big, 10)));
+  EXPECT_EQ(r.Find("x")->text, big.substr(0, 57) + "...");
+  EXPECT_EQ(*r.Find("p")->boolean, true);
+  EXPECT_EQ(*r.Find("q")->boolean, false);
+  EXPECT_FALSE(r.Find("y")->boolean);
+  EXPECT_EQ(r.Find("y")->exact->rational(), mpq_class(1, 3));
+  EXPECT_EQ(r.Find("y")->text, "(/ 1 3)");
+}
+
+TEST(SmtResponseTest, GetModelAnswers) {
+  // cvc5 and z3 >= 4.8: a list of define-fun; older z3: (model ...). Functions are skipped.
+  SmtResponse r = Parse(
+      "sat\n(\n(define-fun x_0 () Real 1.0)\n(define-fun p () Bool true)\n"
+      "(define-fun f ((a Real)) Real a)\n(define-fun y_0 () Real (- (/ 1 2))))\n");
+  ASSERT_EQ(r.values.size(), 3u);
+  EXPECT_EQ(Value(r, "x_0"), 1.0);
+  EXPECT_EQ(Value(r, "y_0"), -0.5);
+  EXPECT_EQ(r.Find("x_0")->line, 3);
+  EXPECT_TRUE(*r.Find("p")->boolean);
+  EXPECT_EQ(r.Find("f"), nullptr);
+  r = Parse("sat\n(model\n  (define-fun x () Real\n    2.0)\n)\n");
+  EXPECT_EQ(Value(r, "x"), 2.0);
+  EXPECT_EQ(ErrorOf([] { Parse("sat\n((define-fun x Real 1))\n"); }),
+            "r.txt:2: malformed model entry (define-fun x Real 1)");
+}
+
+TEST(SmtResponseTest, OtherSolversSyntax) {
+  // yices prints a/b and -a/b, MathSAT spaces inside the parentheses.
+  SmtResponse r = Parse("sat\n((x_0 3/2) (y_0 -1/2))\n");
+  EXPECT_EQ(Value(r, "x_0"), 1.5);
+  EXPECT_EQ(Value(r, "y_0"), -0.5);
+  r = Parse("sat\n( (x_0 (/ 3 2)) (y_0 (- 2)) )\n");
+  EXPECT_EQ(Value(r, "y_0"), -2.0);
+}
+
+TEST(SmtResponseTest, ASecondValueOfANameMustBeTheSame) {
+  // get-value and get-model may both print a constant.
+  SmtResponse r = Parse("sat\n((x 1.5))\n((define-fun x () Real (/ 3 2)))\n");
+  EXPECT_EQ(r.values.size(), 1u);
+  EXPECT_EQ(ErrorOf([] { Parse("sat\n((x 1.5))\n((x 2.0))\n"); }), "r.txt:3: second value for 'x'");
+}
+
+TEST(SmtResponseTest, ArithmeticOnOneIrrationalNumber) {
+  SmtResponse r = Parse(
+      "sat\n((a (- (root-obj (+ (^ x 2) (- 2)) 2))) (b (+ 1 (root-obj (+ (^ x 2) (- 2)) 2)))\n"
+      " (c (/ 1 (root-obj (+ (^ x 2) (- 2)) 2))))\n");
+  EXPECT_EQ(Value(r, "a"), -std::sqrt(2.0));
+  EXPECT_NEAR(Value(r, "b"), 1 + std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(Value(r, "c"), std::sqrt(0.5));
+  EXPECT_TRUE(r.Find("c")->algebraic);
+  EXPECT_NE(ErrorOf([] {
+              Parse("sat\n((a (* (root-obj (+ (^ x 2) (- 2)) 2) (root-obj (+ (^ x 2) (- 3)) 2))))");
+            }).find("r.txt:2: arithmetic on two irrational numbers (unsupported)"),
+            std::string::npos);
+}
+
+TEST(SmtResponseTest, ManyValuesAreFoundByName) {
+  std::string text = "sat\n(";
+  for (int i = 0; i < 20000; ++i)
+    text += "(v_" + std::to_string(i) + " " + std::to_string(i) + ")\n";
+  SmtResponse r = Parse(text + ")\n");
+  ASSERT_EQ(r.values.size(), 20000u);
+  for (int i = 0; i < 20000; i += 997) EXPECT_EQ(Value(r, "v_" + std::to_string(i)), i);
+  EXPECT_EQ(r.Find("v_20000"), nullptr);
 }
 
 }  // namespace

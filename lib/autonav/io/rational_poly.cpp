@@ -89,7 +89,10 @@ RationalPoly Normalized(const RationalPoly& p) {
   return p.Scaled(1 / mpq_class(abs(p.coefficients().back())));
 }
 
-RationalPoly Gcd(RationalPoly a, RationalPoly b) {
+}  // namespace
+
+RationalPoly Gcd(const RationalPoly& a_in, const RationalPoly& b_in) {
+  RationalPoly a = a_in, b = b_in;
   while (!b.IsZero()) {
     RationalPoly q, r;
     a.DivMod(b, &q, &r);
@@ -99,74 +102,62 @@ RationalPoly Gcd(RationalPoly a, RationalPoly b) {
   return Normalized(a);
 }
 
-// The Sturm sequence of the square-free part of a non-constant polynomial: p0, p0', then
-// negated remainders. For any x, V(x) = sign changes along the sequence at x (zeros skipped),
-// and the number of distinct roots in (a, b] is V(a) - V(b) (also when a or b is a root).
-class SturmSequence {
- public:
-  explicit SturmSequence(const RationalPoly& p) {
-    RationalPoly quotient, rest;
-    p.DivMod(Gcd(p, p.Derivative()), &quotient, &rest);
-    seq_.push_back(Normalized(quotient));
-    seq_.push_back(Normalized(seq_[0].Derivative()));
-    while (seq_.back().degree() > 0) {
-      RationalPoly q, r;
-      seq_[seq_.size() - 2].DivMod(seq_.back(), &q, &r);
-      if (r.IsZero()) break;
-      seq_.push_back(Normalized(r.Scaled(-1)));
-    }
-    // Cauchy bound rounded up to a power of two: every root lies strictly inside (-B, B).
-    const auto& c = seq_[0].coefficients();
-    mpq_class largest = 0;
-    for (size_t i = 0; i + 1 < c.size(); ++i) {
-      largest = std::max(largest, mpq_class(abs(c[i] / c.back())));
-    }
-    mpq_class bound = 1 + largest;
-    bound_ = 1;
-    while (bound_ <= bound) bound_ *= 2;
+SturmSequence::SturmSequence(const RationalPoly& p) {
+  RationalPoly quotient, rest;
+  p.DivMod(Gcd(p, p.Derivative()), &quotient, &rest);
+  seq_.push_back(Normalized(quotient));
+  seq_.push_back(Normalized(seq_[0].Derivative()));
+  while (seq_.back().degree() > 0) {
+    RationalPoly q, r;
+    seq_[seq_.size() - 2].DivMod(seq_.back(), &q, &r);
+    if (r.IsZero()) break;
+    seq_.push_back(Normalized(r.Scaled(-1)));
   }
-
-  const RationalPoly& squarefree() const { return seq_[0]; }
-  const mpq_class& bound() const { return bound_; }
-
-  int Variations(const mpq_class& x) const {
-    int changes = 0, last = 0;
-    for (const auto& s : seq_) {
-      int sign = s.SignAt(x);
-      if (sign == 0) continue;
-      if (last != 0 && sign != last) ++changes;
-      last = sign;
-    }
-    return changes;
+  // Cauchy bound rounded up to a power of two: every root lies strictly inside (-B, B).
+  const auto& c = seq_[0].coefficients();
+  mpq_class largest = 0;
+  for (size_t i = 0; i + 1 < c.size(); ++i) {
+    largest = std::max(largest, mpq_class(abs(c[i] / c.back())));
   }
-  // Distinct roots in (a, b].
-  int Count(const mpq_class& a, const mpq_class& b) const { return Variations(a) - Variations(b); }
+  mpq_class bound = 1 + largest;
+  bound_ = 1;
+  while (bound_ <= bound) bound_ *= 2;
+}
 
-  // Narrows (lo, hi], which holds exactly one root, until it is below the target width, and
-  // returns the root (exactly when a midpoint hits it).
-  mpq_class Refine(mpq_class lo, mpq_class hi) const {
-    if (squarefree().SignAt(hi) == 0) return hi;
-    if (lo < 0 && hi > 0 && squarefree().SignAt(0) == 0) return 0;
-    for (int iteration = 0; iteration < 20000; ++iteration) {
-      mpq_class width = hi - lo;
-      mpq_class scale = std::max(mpq_class(abs(lo)), mpq_class(abs(hi)));
-      if ((lo >= 0 || hi <= 0) && width * kTwoPow64 <= scale) break;
-      mpq_class mid = (lo + hi) / 2;
-      if (squarefree().SignAt(mid) == 0) return mid;
-      if (Count(lo, mid) == 1) {
-        hi = mid;
-      } else {
-        lo = mid;
-      }
-    }
-    return (lo + hi) / 2;
+int SturmSequence::Variations(const mpq_class& x) const {
+  int changes = 0, last = 0;
+  for (const auto& s : seq_) {
+    int sign = s.SignAt(x);
+    if (sign == 0) continue;
+    if (last != 0 && sign != last) ++changes;
+    last = sign;
   }
+  return changes;
+}
 
- private:
-  static inline const mpq_class kTwoPow64 = mpq_class(mpz_class(1) << 64);
-  std::vector<RationalPoly> seq_;
-  mpq_class bound_;
-};
+namespace {
+
+const mpq_class kTwoPow64 = mpq_class(mpz_class(1) << 64);
+
+// Narrows (lo, hi], which holds exactly one root, until it is below the target width, and
+// returns the root (exactly when a midpoint hits it).
+mpq_class Refine(const SturmSequence& s, mpq_class lo, mpq_class hi) {
+  if (s.squarefree().SignAt(hi) == 0) return hi;
+  if (lo < 0 && hi > 0 && s.squarefree().SignAt(0) == 0) return 0;
+  for (int iteration = 0; iteration < 20000; ++iteration) {
+    mpq_class width = hi - lo;
+    mpq_class scale = std::max(mpq_class(abs(lo)), mpq_class(abs(hi)));
+    if ((lo >= 0 || hi <= 0) && width * kTwoPow64 <= scale) break;
+    mpq_class mid = (lo + hi) / 2;
+    if (s.squarefree().SignAt(mid) == 0) return mid;
+    if (s.Count(lo, mid) == 1) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  return (lo + hi) / 2;
+}
 
 }  // namespace
 
@@ -189,34 +180,46 @@ int CountRealRoots(const RationalPoly& p) {
   return s.Count(-s.bound(), s.bound());
 }
 
-std::optional<mpq_class> RealRoot(const RationalPoly& p, int k) {
-  if (p.degree() < 1 || k < 1) return std::nullopt;
-  SturmSequence s(p);
-  mpq_class lo = -s.bound(), hi = s.bound();
-  if (s.Count(lo, hi) < k) return std::nullopt;
+bool IsolateRoot(const SturmSequence& s, int k, mpq_class* lo, mpq_class* hi) {
+  *lo = -s.bound();
+  *hi = s.bound();
+  if (k < 1 || s.Count(*lo, *hi) < k) return false;
   // Invariant: fewer than k roots are <= lo, at least k are <= hi.
-  while (s.Count(lo, hi) > 1 || s.Count(-s.bound(), lo) != k - 1) {
-    mpq_class mid = (lo + hi) / 2;
+  while (s.Count(*lo, *hi) > 1 || s.Count(-s.bound(), *lo) != k - 1) {
+    mpq_class mid = (*lo + *hi) / 2;
     if (s.Count(-s.bound(), mid) >= k) {
-      hi = mid;
+      *hi = mid;
     } else {
-      lo = mid;
+      *lo = mid;
     }
   }
-  return s.Refine(lo, hi);
+  return true;
+}
+
+int CountRoots(const SturmSequence& s, const mpq_class& lo, bool lo_open, const mpq_class& hi,
+               bool hi_open) {
+  if (hi < lo) return 0;
+  bool lo_root = s.squarefree().SignAt(lo) == 0;
+  bool hi_root = s.squarefree().SignAt(hi) == 0;
+  if (lo == hi) return lo_root && !lo_open && !hi_open ? 1 : 0;
+  return s.Count(lo, hi) + (lo_root && !lo_open ? 1 : 0) - (hi_root && hi_open ? 1 : 0);
+}
+
+std::optional<mpq_class> RealRoot(const RationalPoly& p, int k) {
+  if (p.degree() < 1) return std::nullopt;
+  SturmSequence s(p);
+  mpq_class lo, hi;
+  if (!IsolateRoot(s, k, &lo, &hi)) return std::nullopt;
+  return Refine(s, lo, hi);
 }
 
 std::optional<mpq_class> RootInInterval(const RationalPoly& p, const mpq_class& lo, bool lo_open,
                                         const mpq_class& hi, bool hi_open) {
-  if (p.degree() < 1 || hi < lo) return std::nullopt;
+  if (p.degree() < 1) return std::nullopt;
   SturmSequence s(p);
-  bool lo_root = s.squarefree().SignAt(lo) == 0;
-  bool hi_root = s.squarefree().SignAt(hi) == 0;
-  int count = s.Count(lo, hi) + (lo_root && !lo_open ? 1 : 0) - (hi_root && hi_open ? 1 : 0);
-  if (lo == hi) count = lo_root && !lo_open && !hi_open ? 1 : 0;
-  if (count != 1) return std::nullopt;
-  if (lo_root && !lo_open) return lo;
-  return s.Refine(lo, hi);
+  if (CountRoots(s, lo, lo_open, hi, hi_open) != 1) return std::nullopt;
+  if (!lo_open && s.squarefree().SignAt(lo) == 0) return lo;
+  return Refine(s, lo, hi);
 }
 
 namespace {
@@ -262,29 +265,38 @@ std::string Trim(const std::string& s) {
 
 }  // namespace
 
-LibpolyRoot ParseLibpolyRoot(const std::string& payload, mpq_class* root) {
+LibpolyRoot ParseLibpolyParts(const std::string& payload, LibpolyParts* parts) {
   std::string s = Trim(payload);
   size_t open = s.find_last_of("([");
   if (open == std::string::npos || open == 0) return LibpolyRoot::kMalformed;
   size_t comma = s.find_last_not_of(' ', open - 1);
-  RationalPoly poly;
   bool too_large = false;
   if (comma == std::string::npos || s[comma] != ',' ||
-      !ParseLibpolyPoly(s.substr(0, comma), &poly, &too_large)) {
+      !ParseLibpolyPoly(s.substr(0, comma), &parts->poly, &too_large)) {
     return too_large ? LibpolyRoot::kTooLarge : LibpolyRoot::kMalformed;
   }
   char close = s.back();
   std::string interval = s.substr(open + 1, s.size() - open - 2);
   size_t mid = interval.find(',');
-  mpq_class lo, hi;
-  if ((close != ')' && close != ']') || !ParseRational(Trim(interval.substr(0, mid)), &lo) ||
-      !ParseRational(Trim(mid == std::string::npos ? interval : interval.substr(mid + 1)), &hi)) {
+  if ((close != ')' && close != ']') || !ParseRational(Trim(interval.substr(0, mid)), &parts->lo) ||
+      !ParseRational(Trim(mid == std::string::npos ? interval : interval.substr(mid + 1)),
+                     &parts->hi)) {
     return LibpolyRoot::kMalformed;
   }
-  if (!WithinRootLimits(poly) || !WithinRootLimits(lo) || !WithinRootLimits(hi)) {
+  if (!WithinRootLimits(parts->poly) || !WithinRootLimits(parts->lo) ||
+      !WithinRootLimits(parts->hi)) {
     return LibpolyRoot::kTooLarge;
   }
-  auto found = RootInInterval(poly, lo, s[open] == '(', hi, close == ')');
+  parts->lo_open = s[open] == '(';
+  parts->hi_open = close == ')';
+  return LibpolyRoot::kRoot;
+}
+
+LibpolyRoot ParseLibpolyRoot(const std::string& payload, mpq_class* root) {
+  LibpolyParts parts;
+  LibpolyRoot status = ParseLibpolyParts(payload, &parts);
+  if (status != LibpolyRoot::kRoot) return status;
+  auto found = RootInInterval(parts.poly, parts.lo, parts.lo_open, parts.hi, parts.hi_open);
   if (!found) return LibpolyRoot::kNotOneRoot;
   *root = *found;
   return LibpolyRoot::kRoot;

@@ -41,6 +41,29 @@ class RationalPoly {
   std::vector<mpq_class> c_;
 };
 
+// Greatest common divisor, scaled so that its leading coefficient is 1 (zero when both are).
+RationalPoly Gcd(const RationalPoly& a, const RationalPoly& b);
+
+// The Sturm sequence of the square-free part of a non-constant polynomial: p0, p0', then
+// negated remainders. For any x, Variations(x) is the number of sign changes along the
+// sequence at x (zeros skipped), and the number of distinct roots in (a, b] is
+// Variations(a) - Variations(b) (also when a or b is a root).
+class SturmSequence {
+ public:
+  explicit SturmSequence(const RationalPoly& p);
+
+  const RationalPoly& squarefree() const { return seq_[0]; }
+  // Every real root lies strictly inside (-bound, bound); a power of two.
+  const mpq_class& bound() const { return bound_; }
+  int Variations(const mpq_class& x) const;
+  // Distinct roots in (a, b].
+  int Count(const mpq_class& a, const mpq_class& b) const { return Variations(a) - Variations(b); }
+
+ private:
+  std::vector<RationalPoly> seq_;
+  mpq_class bound_;
+};
+
 // How close a root approximation gets: the returned rational lies within a relative 2^-64 of
 // the true root (far below the 1e-15 a double can show), or is the root exactly when the
 // bisection meets it.
@@ -53,6 +76,13 @@ std::optional<mpq_class> RealRoot(const RationalPoly& p, int k);
 // when the interval holds no root or more than one.
 std::optional<mpq_class> RootInInterval(const RationalPoly& p, const mpq_class& lo, bool lo_open,
                                         const mpq_class& hi, bool hi_open);
+
+// The interval (lo, hi] that holds the k-th (1-based, increasing) distinct real root of the
+// sequence's polynomial and no other; false when it has fewer than k.
+bool IsolateRoot(const SturmSequence& s, int k, mpq_class* lo, mpq_class* hi);
+// Number of distinct roots between lo and hi, each end open or closed.
+int CountRoots(const SturmSequence& s, const mpq_class& lo, bool lo_open, const mpq_class& hi,
+               bool hi_open);
 
 // The algebraic numbers the response reader isolates: degree at most kMaxRootDegree, and every
 // coefficient and interval end a rational whose numerator and denominator have at most
@@ -71,6 +101,15 @@ bool WithinRootLimits(const mpq_class& q);
 // that holds exactly one of its roots. kTooLarge: beyond the limits above.
 enum class LibpolyRoot { kRoot, kMalformed, kNotOneRoot, kTooLarge };
 LibpolyRoot ParseLibpolyRoot(const std::string& payload, mpq_class* root);
+
+// The parts of such a payload, read and checked against the limits, before any root is
+// isolated: kRoot here only means that they are well-formed.
+struct LibpolyParts {
+  RationalPoly poly;
+  mpq_class lo, hi;
+  bool lo_open = true, hi_open = true;
+};
+LibpolyRoot ParseLibpolyParts(const std::string& payload, LibpolyParts* parts);
 
 // Number of distinct real roots of `p` (0 for a constant).
 int CountRealRoots(const RationalPoly& p);

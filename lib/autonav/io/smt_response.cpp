@@ -1,34 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/io/smt_response.h"
 
-#include <cctype>
 #include <istream>
 #include <sstream>
 #include <string_view>
 #include <utility>
 
 #include "autonav/core/error.h"
-#include "autonav/io/rational.h"
-#include "autonav/io/rational_poly.h"
+#include "autonav/io/rational_value.h"
 
 namespace autonav::io {
-namespace {
 
-// One s-expression of solver output. kAngle is the `<...>` payload that cvc5 (through
-// libpoly) prints inside `(_ real_algebraic_number <...>)`, which is not SMT-LIB syntax.
-struct Sexpr {
-  enum class Kind { kAtom, kString, kList, kAngle };
-  Kind kind = Kind::kAtom;
-  std::string text;
-  std::vector<Sexpr> items;
-  int line = 0;
-
-  bool IsAtom(const char* s) const { return kind == Kind::kAtom && text == s; }
-  bool IsList() const { return kind == Kind::kList; }
-};
-
-// A short rendering of `e` for messages.
-std::string Show(const Sexpr& e) {
+std::string ShowSexpr(const Sexpr& e) {
   std::string s;
   switch (e.kind) {
     case Sexpr::Kind::kAtom:
@@ -42,280 +25,116 @@ std::string Show(const Sexpr& e) {
       break;
     case Sexpr::Kind::kList:
       s = "(";
-      for (size_t i = 0; i < e.items.size(); ++i) s += (i ? " " : "") + Show(e.items[i]);
+      for (size_t i = 0; i < e.items.size() && s.size() <= 60; ++i) {
+        s += (i ? " " : "") + ShowSexpr(e.items[i]);
+      }
       s += ")";
       break;
   }
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
 }
 
-// Reads top-level s-expressions from solver output, counting lines for error messages.
-class Reader {
- public:
-  Reader(const std::string& text, const std::string& source) : text_(text), source_(source) {}
+SexprReader::SexprReader(const std::string& text, std::string source, bool solver_output)
+    : text_(text), source_(std::move(source)), solver_output_(solver_output) {}
 
-  // The next top-level expression; false at the end of the text.
-  bool Next(Sexpr* out) {
+bool SexprReader::Next(Sexpr* out) {
+  for (;;) {
+    SkipBlank();
+    // z3 prints "WARNING: ..." lines on stdout; they are not part of the answer.
+    if (solver_output_ && line_start_ && text_.compare(pos_, 8, "WARNING:") == 0) {
+      while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+      continue;
+    }
+    break;
+  }
+  if (pos_ >= text_.size()) return false;
+  *out = Read(0);
+  return true;
+}
+
+void SexprReader::Fail(int line, const std::string& what) const {
+  throw core::InputError(source_, line, what);
+}
+
+void SexprReader::SkipBlank() {
+  while (pos_ < text_.size()) {
+    char c = text_[pos_];
+    if (c == '\n') {
+      ++line_;
+      line_start_ = true;
+    } else if (c == ';') {
+      while (pos_ + 1 < text_.size() && text_[pos_ + 1] != '\n') ++pos_;
+    } else if (c != ' ' && c != '\t' && c != '\r') {
+      return;
+    }
+    ++pos_;
+  }
+}
+
+Sexpr SexprReader::Read(int depth) {
+  constexpr int kMaxDepth = 200;
+  if (depth > kMaxDepth) Fail(line_, "expression nested too deeply");
+  line_start_ = false;
+  Sexpr e;
+  e.line = line_;
+  char c = text_[pos_];
+  if (c == ')') Fail(line_, "unexpected ')'");
+  if (c == '(') {
+    e.kind = Sexpr::Kind::kList;
+    ++pos_;
     for (;;) {
       SkipBlank();
-      // z3 prints "WARNING: ..." lines on stdout; they are not part of the answer.
-      if (line_start_ && text_.compare(pos_, 8, "WARNING:") == 0) {
-        while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
-        continue;
+      if (pos_ >= text_.size()) Fail(e.line, "'(' is never closed");
+      if (text_[pos_] == ')') break;
+      if (solver_output_ && text_[pos_] == '<' && !e.items.empty() &&
+          e.items.back().IsAtom("real_algebraic_number")) {
+        e.items.push_back(ReadDelimited(Sexpr::Kind::kAngle, '>'));
+      } else {
+        e.items.push_back(Read(depth + 1));
       }
-      break;
-    }
-    if (pos_ >= text_.size()) return false;
-    *out = Read(0);
-    return true;
-  }
-
-  [[noreturn]] void Fail(int line, const std::string& what) const {
-    throw core::InputError(source_, line, what);
-  }
-
- private:
-  static constexpr int kMaxDepth = 200;
-
-  void SkipBlank() {
-    while (pos_ < text_.size()) {
-      char c = text_[pos_];
-      if (c == '\n') {
-        ++line_;
-        line_start_ = true;
-      } else if (c == ';') {
-        while (pos_ + 1 < text_.size() && text_[pos_ + 1] != '\n') ++pos_;
-      } else if (c != ' ' && c != '\t' && c != '\r') {
-        return;
-      }
-      ++pos_;
-    }
-  }
-
-  Sexpr Read(int depth) {
-    if (depth > kMaxDepth) Fail(line_, "expression nested too deeply");
-    line_start_ = false;
-    Sexpr e;
-    e.line = line_;
-    char c = text_[pos_];
-    if (c == ')') Fail(line_, "unexpected ')'");
-    if (c == '(') {
-      e.kind = Sexpr::Kind::kList;
-      ++pos_;
-      for (;;) {
-        SkipBlank();
-        if (pos_ >= text_.size()) Fail(e.line, "'(' is never closed");
-        if (text_[pos_] == ')') break;
-        if (text_[pos_] == '<' && !e.items.empty() &&
-            e.items.back().IsAtom("real_algebraic_number")) {
-          e.items.push_back(ReadDelimited(Sexpr::Kind::kAngle, '>'));
-        } else {
-          e.items.push_back(Read(depth + 1));
-        }
-      }
-      ++pos_;
-      return e;
-    }
-    if (c == '"') return ReadDelimited(Sexpr::Kind::kString, '"');
-    if (c == '|') return ReadDelimited(Sexpr::Kind::kAtom, '|');
-    size_t begin = pos_;
-    while (pos_ < text_.size() &&
-           std::string_view(" \t\r\n()\";|").find(text_[pos_]) == std::string_view::npos) {
-      ++pos_;
-    }
-    e.text = text_.substr(begin, pos_ - begin);
-    return e;
-  }
-
-  // A string ("" is an escaped quote), a |quoted symbol| or a <...> payload.
-  Sexpr ReadDelimited(Sexpr::Kind kind, char close) {
-    Sexpr e;
-    e.kind = kind;
-    e.line = line_;
-    for (++pos_;; ++pos_) {
-      if (pos_ >= text_.size()) {
-        Fail(e.line, kind == Sexpr::Kind::kString  ? "unterminated string"
-                     : kind == Sexpr::Kind::kAngle ? "unterminated '<...>'"
-                                                   : "unterminated '|symbol|'");
-      }
-      char c = text_[pos_];
-      if (c == close) {
-        if (kind == Sexpr::Kind::kString && pos_ + 1 < text_.size() && text_[pos_ + 1] == '"') {
-          e.text += '"';
-          ++pos_;
-          continue;
-        }
-        break;
-      }
-      if (c == '\n') ++line_;
-      e.text += c;
     }
     ++pos_;
     return e;
   }
-
-  const std::string& text_;
-  const std::string& source_;
-  size_t pos_ = 0;
-  int line_ = 1;
-  bool line_start_ = true;
-};
-
-// ---- Numbers ----
-
-// A real value: exact, or the close rational approximation of an irrational algebraic number.
-struct Number {
-  mpq_class value;
-  bool algebraic = false;
-};
-
-bool IsInteger(const Sexpr& e, long max, long* out) {
-  if (e.kind != Sexpr::Kind::kAtom || e.text.empty() || e.text.size() > 9) return false;
-  for (char c : e.text) {
-    if (c < '0' || c > '9') return false;
+  if (c == '"') return ReadDelimited(Sexpr::Kind::kString, '"');
+  if (c == '|') return ReadDelimited(Sexpr::Kind::kAtom, '|');
+  size_t begin = pos_;
+  while (pos_ < text_.size() &&
+         std::string_view(" \t\r\n()\";|").find(text_[pos_]) == std::string_view::npos) {
+    ++pos_;
   }
-  *out = std::stol(e.text);
-  return *out <= max;
+  e.text = text_.substr(begin, pos_ - begin);
+  return e;
 }
 
-// An algebraic number beyond io::kMaxRootDegree or io::kMaxRootBits.
-[[noreturn]] void TooLarge(const Sexpr& e, const Reader& r) {
-  r.Fail(e.line, "algebraic number beyond degree " + std::to_string(kMaxRootDegree) + " or " +
-                     std::to_string(kMaxRootBits) + "-bit coefficients (unsupported): " + Show(e));
-}
-
-// The polynomial in `x` of a root-obj: numerals, x, +, -, *, (^ p n) and division by constants.
-// Degrees above kMaxRootDegree are refused before they are computed.
-RationalPoly EvalPoly(const Sexpr& e, const Reader& r) {
-  mpq_class q;
-  if (e.kind == Sexpr::Kind::kAtom) {
-    if (e.text == "x") return RationalPoly::X();
-    if (ParseRational(e.text, &q)) return RationalPoly::Constant(q);
-    r.Fail(e.line, "root-obj polynomial: unexpected '" + e.text + "'");
-  }
-  if (!e.IsList() || e.items.size() < 2 || e.items[0].kind != Sexpr::Kind::kAtom) {
-    r.Fail(e.line, "root-obj polynomial: unexpected " + Show(e));
-  }
-  const std::string& op = e.items[0].text;
-  long exponent = 0;
-  if (op == "^") {
-    if (e.items.size() != 3 || !IsInteger(e.items[2], 1000, &exponent)) {
-      r.Fail(e.line, "root-obj polynomial: bad power " + Show(e));
+// A string ("" is an escaped quote), a |quoted symbol| or a <...> payload.
+Sexpr SexprReader::ReadDelimited(Sexpr::Kind kind, char close) {
+  Sexpr e;
+  e.kind = kind;
+  e.line = line_;
+  for (++pos_;; ++pos_) {
+    if (pos_ >= text_.size()) {
+      Fail(e.line, kind == Sexpr::Kind::kString  ? "unterminated string"
+                   : kind == Sexpr::Kind::kAngle ? "unterminated '<...>'"
+                                                 : "unterminated '|symbol|'");
     }
-    RationalPoly base = EvalPoly(e.items[1], r);
-    if (base.degree() * exponent > kMaxRootDegree) TooLarge(e, r);
-    return base.Pow(static_cast<int>(exponent));
-  }
-  RationalPoly acc = EvalPoly(e.items[1], r);
-  if (op == "-" && e.items.size() == 2) return acc.Scaled(-1);
-  for (size_t i = 2; i < e.items.size(); ++i) {
-    RationalPoly arg = EvalPoly(e.items[i], r);
-    if (op == "*" && acc.degree() + arg.degree() > kMaxRootDegree) TooLarge(e, r);
-    if (op == "+") {
-      acc = acc + arg;
-    } else if (op == "-") {
-      acc = acc - arg;
-    } else if (op == "*") {
-      acc = acc * arg;
-    } else if (op == "/" && arg.degree() == 0) {
-      acc = acc.Scaled(1 / arg.coefficients()[0]);
-    } else {
-      r.Fail(e.line, "root-obj polynomial: unexpected " + Show(e));
-    }
-  }
-  return acc;
-}
-
-// cvc5's `<poly, (lo, hi)>`.
-Number EvalLibpolyAlgebraic(const Sexpr& e, const Reader& r) {
-  mpq_class root;
-  switch (ParseLibpolyRoot(e.text, &root)) {
-    case LibpolyRoot::kRoot:
+    char c = text_[pos_];
+    if (c == close) {
+      if (kind == Sexpr::Kind::kString && pos_ + 1 < text_.size() && text_[pos_ + 1] == '"') {
+        e.text += '"';
+        ++pos_;
+        continue;
+      }
       break;
-    case LibpolyRoot::kMalformed:
-      r.Fail(e.line, "malformed algebraic number <" + e.text + ">");
-    case LibpolyRoot::kNotOneRoot:
-      r.Fail(e.line, "algebraic number <" + e.text + "> does not isolate one root");
-    case LibpolyRoot::kTooLarge:
-      r.Fail(e.line, "algebraic number beyond degree " + std::to_string(kMaxRootDegree) + " or " +
-                         std::to_string(kMaxRootBits) + "-bit numbers (unsupported): <" + e.text +
-                         ">");
+    }
+    if (c == '\n') ++line_;
+    e.text += c;
   }
-  return {root, true};
+  ++pos_;
+  return e;
 }
 
-std::optional<Number> EvalNumber(const Sexpr& e, const Reader& r);
-
-// (root-obj <poly> <k>): the k-th real root, counted from the smallest.
-Number EvalRootObj(const Sexpr& e, const Reader& r) {
-  long k = 0;
-  if (e.items.size() != 3 || !IsInteger(e.items[2], 100000, &k) || k < 1) {
-    r.Fail(e.line, "malformed root-obj " + Show(e));
-  }
-  RationalPoly p = EvalPoly(e.items[1], r);
-  if (!WithinRootLimits(p)) TooLarge(e, r);
-  auto root = RealRoot(p, static_cast<int>(k));
-  if (!root) r.Fail(e.line, "root-obj " + Show(e) + " has no such real root");
-  return {*root, true};
-}
-
-// Arithmetic on numbers: (- a), (- a b ...), (+ ...), (* ...), (/ a b ...).
-Number EvalArithmetic(const Sexpr& e, const std::string& op, const Reader& r) {
-  auto arg = [&](size_t i) {
-    auto n = EvalNumber(e.items[i], r);
-    if (!n) r.Fail(e.items[i].line, "not a number: " + Show(e.items[i]));
-    return *n;
-  };
-  Number acc = arg(1);
-  if (op == "-" && e.items.size() == 2) return {-acc.value, acc.algebraic};
-  for (size_t i = 2; i < e.items.size(); ++i) {
-    Number b = arg(i);
-    acc.algebraic = acc.algebraic || b.algebraic;
-    if (op == "+") {
-      acc.value += b.value;
-    } else if (op == "-") {
-      acc.value -= b.value;
-    } else if (op == "*") {
-      acc.value *= b.value;
-    } else {
-      if (b.value == 0) r.Fail(e.line, "division by zero in " + Show(e));
-      acc.value /= b.value;
-    }
-  }
-  return acc;
-}
-
-// The value of a get-value entry; nullopt when it is not a real number at all (true, a
-// bit-vector...). Malformed numbers throw.
-std::optional<Number> EvalNumber(const Sexpr& e, const Reader& r) {
-  if (e.kind == Sexpr::Kind::kAtom) {
-    mpq_class q;
-    if (ParseRational(e.text, &q)) return Number{q, false};
-    if (!e.text.empty() && (std::isdigit(static_cast<unsigned char>(e.text[0])) ||
-                            e.text[0] == '-' || e.text[0] == '.')) {
-      r.Fail(e.line, "malformed number '" + e.text + "'");
-    }
-    return std::nullopt;
-  }
-  if (!e.IsList() || e.items.empty() || e.items[0].kind != Sexpr::Kind::kAtom) return std::nullopt;
-  const std::string& op = e.items[0].text;
-  if (op == "-" || op == "+" || op == "*" || op == "/") {
-    if (e.items.size() < 2 || (op == "/" && e.items.size() < 3)) {
-      r.Fail(e.line, "malformed arithmetic " + Show(e));
-    }
-    return EvalArithmetic(e, op, r);
-  }
-  if (op == "root-obj") return EvalRootObj(e, r);
-  if (op == "_" && e.items.size() >= 2 && e.items[1].IsAtom("real_algebraic_number")) {
-    if (e.items.size() != 3 || e.items[2].kind != Sexpr::Kind::kAngle) {
-      r.Fail(e.line, "malformed algebraic number " + Show(e));
-    }
-    return EvalLibpolyAlgebraic(e.items[2], r);
-  }
-  return std::nullopt;
-}
-
-// ---- The response ----
+namespace {
 
 // The first non-blank line of a solver's error message: cvc5's messages quote the offending
 // formula line and a caret on further lines.
@@ -345,17 +164,64 @@ bool IsValueList(const Sexpr& e) {
   return true;
 }
 
-void ReadValues(const Sexpr& list, const Reader& r, SmtResponse* response) {
+// A get-model answer: `((define-fun ...) ...)`, or `(model (define-fun ...) ...)` as z3 printed
+// it before 4.8.
+bool IsModel(const Sexpr& e) {
+  size_t first = !e.items.empty() && e.items[0].IsAtom("model") ? 1 : 0;
+  if (e.items.size() <= first) return false;
+  for (size_t i = first; i < e.items.size(); ++i) {
+    const Sexpr& item = e.items[i];
+    if (!item.IsList() || item.items.empty() || !item.items[0].IsAtom("define-fun")) return false;
+  }
+  return true;
+}
+
+SmtValue MakeValue(std::string name, const Sexpr& value, int line, const std::string& source) {
+  SmtValue v;
+  v.name = std::move(name);
+  v.line = line;
+  v.text = ShowSexpr(value);
+  if (value.IsAtom("true") || value.IsAtom("false")) v.boolean = value.IsAtom("true");
+  v.exact = EvalSolverNumber(value, source);
+  if (v.exact) {
+    v.number = v.exact->ToDouble();
+    v.algebraic = !v.exact->IsRational();
+  }
+  return v;
+}
+
+// Adds `v`; a second value for a name must be the same (get-value and get-model may both print
+// it).
+void AddValue(SmtValue v, const SexprReader& r, SmtResponse* response) {
+  const SmtValue* before = response->Find(v.name);
+  if (!before) {
+    response->Add(std::move(v));
+    return;
+  }
+  bool same = before->text == v.text ||
+              (before->exact && v.exact && before->exact->IsRational() && v.exact->IsRational() &&
+               before->exact->rational() == v.exact->rational());
+  if (!same) r.Fail(v.line, "second value for '" + v.name + "'");
+}
+
+void ReadValues(const Sexpr& list, const SexprReader& r, SmtResponse* response) {
   for (const auto& item : list.items) {
-    SmtValue v;
-    v.name = item.items[0].kind == Sexpr::Kind::kAtom ? item.items[0].text : Show(item.items[0]);
-    v.line = item.line;
-    if (response->Find(v.name)) r.Fail(item.line, "second value for '" + v.name + "'");
-    if (auto n = EvalNumber(item.items[1], r)) {
-      v.number = ToDouble(n->value);
-      v.algebraic = n->algebraic;
+    const Sexpr& name = item.items[0];
+    std::string text = name.kind == Sexpr::Kind::kAtom ? name.text : ShowSexpr(name);
+    AddValue(MakeValue(std::move(text), item.items[1], item.line, r.source()), r, response);
+  }
+}
+
+// (define-fun NAME () SORT VALUE) entries; functions with arguments are not values.
+void ReadModel(const Sexpr& model, const SexprReader& r, SmtResponse* response) {
+  for (const auto& item : model.items) {
+    if (!item.IsList()) continue;  // the leading `model`
+    if (item.items.size() != 5 || item.items[1].kind != Sexpr::Kind::kAtom ||
+        !item.items[2].IsList()) {
+      r.Fail(item.line, "malformed model entry " + ShowSexpr(item));
     }
-    response->values.push_back(std::move(v));
+    if (!item.items[2].items.empty()) continue;
+    AddValue(MakeValue(item.items[1].text, item.items[4], item.line, r.source()), r, response);
   }
 }
 
@@ -375,17 +241,21 @@ const char* AnswerName(SmtAnswer answer) {
   return "error";
 }
 
+bool SmtResponse::Add(SmtValue v) {
+  if (!index_.emplace(v.name, values.size()).second) return false;
+  values.push_back(std::move(v));
+  return true;
+}
+
 const SmtValue* SmtResponse::Find(const std::string& name) const {
-  for (const auto& v : values) {
-    if (v.name == name) return &v;
-  }
-  return nullptr;
+  auto it = index_.find(name);
+  return it == index_.end() ? nullptr : &values[it->second];
 }
 
 SmtResponse ParseSmtResponse(const std::string& text, const std::string& source) {
-  Reader reader(text, source);
+  SexprReader reader(text, source, true);
   SmtResponse response;
-  bool answered = false, valued = false;
+  bool answered = false;
   Sexpr e;
   while (reader.Next(&e)) {
     if (e.kind == Sexpr::Kind::kAtom && e.text == "success") continue;
@@ -403,21 +273,23 @@ SmtResponse ParseSmtResponse(const std::string& text, const std::string& source)
       if (counts && response.error.empty()) {
         response.error = e.items.size() == 2 && e.items[1].kind == Sexpr::Kind::kString
                              ? FirstLine(e.items[1].text)
-                             : Show(e);
+                             : ShowSexpr(e);
         response.error_line = e.line;
       }
     } else if (e.IsList() && answered && response.answer == SmtAnswer::kUnsat && IsSymbolList(e)) {
       if (response.unsat_core) reader.Fail(e.line, "a second unsat core");
       response.unsat_core.emplace();
       for (const auto& item : e.items) response.unsat_core->push_back(item.text);
-    } else if (e.IsList() && IsValueList(e)) {
+    } else if (e.IsList() && (IsValueList(e) || IsModel(e))) {
       if (!answered) reader.Fail(e.line, "values before any sat/unsat/unknown answer");
       if (response.answer == SmtAnswer::kUnsat) reader.Fail(e.line, "values after 'unsat'");
-      if (valued) reader.Fail(e.line, "a second list of values");
-      valued = true;
-      ReadValues(e, reader, &response);
+      if (IsModel(e)) {
+        ReadModel(e, reader, &response);
+      } else {
+        ReadValues(e, reader, &response);
+      }
     } else {
-      reader.Fail(e.line, "not solver output: unexpected " + Show(e));
+      reader.Fail(e.line, "not solver output: unexpected " + ShowSexpr(e));
     }
   }
   if (!response.error.empty()) {

@@ -5,3 +5,6 @@ autonav_module(smt
           solver.cpp z3_solver.cpp external_solver.cpp extract.cpp portfolio.cpp
   DEPS autonav_io ${Z3_LIBRARY} Threads::Threads)
 target_include_directories(autonav_smt PUBLIC ${Z3_INCLUDE_DIR})
+# Sources of autonav_io, added from here so that io/CMakeLists.txt stays as it is (they belong in
+# its SOURCES): the exact values of solver answers.
+target_sources(autonav_io PRIVATE ../io/rational_algebraic.cpp ../io/rational_value.cpp)
