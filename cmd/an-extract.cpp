@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // an-extract: turns a solver's response to an autonav formula into a plan CSV.
 #include <iostream>
+#include <sstream>
 
 #include "autonav/app/tool.h"
 #include "autonav/io/files.h"
@@ -19,7 +20,13 @@ int main(int argc, char** argv) {
       "an-encode (M comes from the formula's '; autonav:' header) and write them as a plan:\n"
       "start first, goal last, the repeated goal way-points dropped. Values may be decimals,\n"
       "fractions, z3 root-obj or cvc5 real_algebraic_number; they are read exactly and rounded\n"
-      "to the nearest double last.",
+      "to the nearest double last.\n"
+      "A sat answer is checked first: every assertion of the formula is evaluated on the model\n"
+      "in exact arithmetic (constants the response leaves out, such as an encoding's auxiliary\n"
+      "ones, must admit some values). A value for a name the formula does not declare, a\n"
+      "missing one, a value beyond the range of a double or a violated assertion (named by its\n"
+      "label) is bad input: exit 2, no plan. An assertion that cannot be decided exactly\n"
+      "(irrational values in an equality of several of them) is reported in a warning.",
       "  an-extract plan.smt2 response.txt -o plan.csv\n"
       "  z3 plan.smt2 | an-extract plan.smt2 - -o plan.csv\n",
       "unsat: no path exists with the formula's number of steps",
@@ -35,13 +42,28 @@ int main(int argc, char** argv) {
     if (formula_path == "-" && response_path == "-") {
       throw autonav::core::UsageError("the formula and the response cannot both be stdin");
     }
+    // Read once (stdin cannot be read twice): the header first, then the model check reads
+    // the whole text. The string moves between the streams instead of being copied.
     autonav::io::InputFile formula(formula_path);
-    autonav::io::FormulaHeader header =
-        autonav::io::ReadFormulaHeader(formula.stream(), formula.name());
+    std::ostringstream buffer;
+    buffer << formula.stream().rdbuf();
+    if (formula.stream().bad()) throw autonav::core::IoError(formula.name(), "read failed");
+    std::istringstream header_in(std::move(buffer).str());
+    autonav::io::FormulaHeader header = autonav::io::ReadFormulaHeader(header_in, formula.name());
+    const std::string formula_text = std::move(header_in).str();
     autonav::io::InputFile response_file(response_path);
     autonav::io::SmtResponse response =
         autonav::io::ReadSmtResponse(response_file.stream(), response_file.name());
-    smt::ExtractResult result = smt::ExtractPlan(header, response, response_file.name());
+    smt::ExtractResult result = smt::ExtractCheckedPlan(formula_text, formula.name(), header,
+                                                        response, response_file.name());
+    const smt::ModelCheck& check = result.check;
+    if (!check.undecided.empty()) {
+      std::string first = check.undecided.front();
+      tool.Warn(response_file.name() + ": " + std::to_string(check.undecided.size()) + " of " +
+                std::to_string(check.assertions) +
+                " assertions not decided exactly, taken on the solver's word (first: " + first +
+                ")");
+    }
 
     autonav::core::Stats stats;
     stats.Set("answer", std::string(autonav::io::AnswerName(response.answer)));
@@ -49,6 +71,9 @@ int main(int argc, char** argv) {
     stats.Set("waypoints", static_cast<long long>(result.plan.points.size()));
     stats.Set("dropped", static_cast<long long>(result.dropped));
     stats.Set("algebraic", result.algebraic);
+    stats.Set("assertions", static_cast<long long>(check.assertions));
+    stats.Set("assertions_held", static_cast<long long>(check.held));
+    stats.Set("assertions_undecided", static_cast<long long>(check.undecided.size()));
     tool.WriteStats(stats);
     if (result.status == smt::ExtractStatus::kUnknown) {
       throw autonav::core::SolverError(response_file.name() +

@@ -20,6 +20,7 @@ autonav_unit_test(smt_response_test)
 autonav_unit_test(smt_solve_test)
 autonav_unit_test(plan_smt_test)
 autonav_unit_test(smt_encodings_test)
+autonav_unit_test(smt_model_check_test)
 
 # Golden cases: every folder under golden/cases runs the real binaries and diffs their output.
 file(GLOB golden_cases RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/golden/cases

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/smt/extract.h"
 
+#include <cmath>
+
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
 
@@ -17,6 +19,11 @@ double Coordinate(const io::SmtResponse& response, const std::string& name, int 
                                std::to_string(steps) + ")");
   }
   if (!v->number) throw core::InputError(source, v->line, "'" + name + "' is not a real number");
+  if (!std::isfinite(*v->number)) {
+    throw core::InputError(
+        source, v->line,
+        "'" + name + "' is " + v->text + ", beyond the range of a double: no plan can hold it");
+  }
   *algebraic = *algebraic || v->algebraic;
   return *v->number;
 }
@@ -56,6 +63,18 @@ ExtractResult ExtractPlan(const io::FormulaHeader& header, const io::SmtResponse
     }
     result.plan.points.push_back(p);
   }
+  return result;
+}
+
+ExtractResult ExtractCheckedPlan(const std::string& formula_text, const std::string& formula_name,
+                                 const io::FormulaHeader& header, const io::SmtResponse& response,
+                                 const std::string& response_name) {
+  ModelCheck check;
+  if (response.answer == io::SmtAnswer::kSat) {
+    check = CheckModel(formula_text, formula_name, response, response_name);
+  }
+  ExtractResult result = ExtractPlan(header, response, response_name);
+  result.check = std::move(check);
   return result;
 }
 
