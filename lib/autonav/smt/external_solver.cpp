@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // External solver back-end: fork/exec of any command, with the formula file on stdin and as an
 // argument, stdout and stderr captured in unlinked temporary files, and a time limit enforced
-// on the whole process group.
+// on the process (its group, when it has one).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -9,26 +9,50 @@
 
 #include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <thread>
 
+#include "autonav/core/cleanup.h"
 #include "autonav/core/error.h"
 #include "autonav/smt/solver.h"
 
 namespace autonav::smt {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+std::string TempDir() {
+  const char* dir = std::getenv("TMPDIR");
+  return dir && *dir ? dir : "/tmp";
+}
+
+// Blocks SIGINT, SIGTERM and SIGHUP while alive: a file is created and registered for removal
+// with no moment in between at which the signal handler would not know it.
+class HoldSignals {
+ public:
+  HoldSignals() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, s);
+    sigprocmask(SIG_BLOCK, &set, &previous_);
+  }
+  ~HoldSignals() { sigprocmask(SIG_SETMASK, &previous_, nullptr); }
+  HoldSignals(const HoldSignals&) = delete;
+  HoldSignals& operator=(const HoldSignals&) = delete;
+
+ private:
+  sigset_t previous_;
+};
 
 // A temporary file that is already unlinked: it disappears with the descriptor.
 class ScratchFile {
  public:
   ScratchFile() {
-    const char* dir = std::getenv("TMPDIR");
-    std::string name = std::string(dir && *dir ? dir : "/tmp") + "/autonav-solve.XXXXXX";
+    const std::string dir = TempDir();
+    // A file without a name where the file system allows it, so that nothing is ever left.
+    fd_ = open(dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+    if (fd_ >= 0) return;
+    std::string name = dir + "/autonav-solve.XXXXXX";
     fd_ = mkostemp(name.data(), O_CLOEXEC);
     if (fd_ < 0) throw core::IoError(name, std::string("cannot create: ") + std::strerror(errno));
     unlink(name.c_str());
@@ -54,93 +78,41 @@ class ScratchFile {
   int fd_ = -1;
 };
 
-// A named copy of a formula read from stdin, for solvers that want a path.
-class FormulaCopy {
- public:
-  explicit FormulaCopy(const std::string& text) {
-    const char* dir = std::getenv("TMPDIR");
-    path_ = std::string(dir && *dir ? dir : "/tmp") + "/autonav-formula.XXXXXX.smt2";
-    int fd = mkstemps(path_.data(), 5);
-    if (fd < 0) throw core::IoError(path_, std::string("cannot create: ") + std::strerror(errno));
-    bool ok = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-    close(fd);
-    if (!ok) throw core::IoError(path_, "cannot write");
-  }
-  ~FormulaCopy() { unlink(path_.c_str()); }
-  FormulaCopy(const FormulaCopy&) = delete;
-  FormulaCopy& operator=(const FormulaCopy&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
 // In the child: wires stdin/stdout/stderr and execs; on failure reports errno on `report`.
 // Only async-signal-safe calls here: everything else was prepared before fork().
-[[noreturn]] void ExecChild(char* const* argv, int in_fd, int out_fd, int err_fd, int report) {
-  setpgid(0, 0);
+[[noreturn]] void ExecChild(char* const* argv, int in_fd, int out_fd, int err_fd, int report,
+                            pid_t parent, bool own_group) {
+  if (own_group) setpgid(0, 0);
+  core::ForgetInheritedCleanup();
+  core::DieWithParent(parent);
   if (dup2(in_fd, 0) >= 0 && dup2(out_fd, 1) >= 0 && dup2(err_fd, 2) >= 0) execvp(argv[0], argv);
   int e = errno;
   (void)!write(report, &e, sizeof e);
   _exit(127);
 }
 
-// The solver runs in its own process group, so a Ctrl-C on the terminal does not reach it.
-// While a solver runs, SIGINT, SIGTERM and SIGHUP are caught: the wait stops, the solver's
-// group is killed, and the signal is raised again with the previous handling restored.
-volatile std::sig_atomic_t g_caught_signal = 0;
-
-void CatchSignal(int signal) { g_caught_signal = signal; }
-
-class ForwardSignals {
- public:
-  ForwardSignals() {
-    g_caught_signal = 0;
-    struct sigaction action {};
-    action.sa_handler = CatchSignal;
-    sigemptyset(&action.sa_mask);
-    for (size_t i = 0; i < kCount; ++i) {
-      sigaction(kSignals[i], nullptr, &previous_[i]);
-      // An ignored signal (a background job's SIGINT) stays ignored.
-      if (previous_[i].sa_handler != SIG_IGN) sigaction(kSignals[i], &action, nullptr);
-    }
-  }
-  ~ForwardSignals() {
-    for (size_t i = 0; i < kCount; ++i) sigaction(kSignals[i], &previous_[i], nullptr);
-    if (g_caught_signal) raise(g_caught_signal);
-  }
-  ForwardSignals(const ForwardSignals&) = delete;
-  ForwardSignals& operator=(const ForwardSignals&) = delete;
-
- private:
-  static constexpr size_t kCount = 3;
-  static constexpr int kSignals[kCount] = {SIGINT, SIGTERM, SIGHUP};
-  struct sigaction previous_[kCount];
-};
-
-// Waits for `pid` to end (without reaping it) until `deadline` or a caught signal; false then.
+// Waits for `pid` to end (without reaping it) until `deadline`; false then.
 bool WaitUntil(pid_t pid, Clock::time_point deadline) {
   for (;;) {
     siginfo_t info{};
     if (waitid(P_PID, pid, &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid) {
       return true;
     }
-    if (Clock::now() >= deadline || g_caught_signal) return false;
+    if (Clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }
 
 class ExternalSolver : public Solver {
  public:
-  explicit ExternalSolver(std::string command)
-      : command_(std::move(command)), words_(SplitCommand(command_)) {}
+  ExternalSolver(std::string command, bool own_group)
+      : command_(std::move(command)), words_(SplitCommand(command_)), own_group_(own_group) {}
 
   std::string name() const override { return command_; }
 
   SolverRun Run(const std::string& path, const std::string& text, double timeout) override {
-    std::unique_ptr<FormulaCopy> copy;
-    if (path == "-") copy = std::make_unique<FormulaCopy>(text);
-    const std::string& file = copy ? copy->path() : path;
+    FormulaFile formula(path, text);
+    const std::string& file = formula.path();
     std::vector<std::string> words = words_;
     bool placed = false, reads_stdin = false;
     for (auto& w : words) {
@@ -159,6 +131,7 @@ class ExternalSolver : public Solver {
 
   std::string command_;
   std::vector<std::string> words_;
+  bool own_group_;
 };
 
 SolverRun ExternalSolver::Execute(const std::vector<std::string>& words, const std::string& file,
@@ -172,27 +145,28 @@ SolverRun ExternalSolver::Execute(const std::vector<std::string>& words, const s
   argv.push_back(nullptr);
   int report[2];
   if (pipe2(report, O_CLOEXEC) != 0) throw core::IoError("pipe", std::strerror(errno));
-  ForwardSignals forward_signals;
-  auto start = Clock::now();
+  const pid_t parent = getpid();
+  const auto start = Clock::now();
   pid_t pid = fork();
   if (pid < 0) throw core::IoError("fork", std::strerror(errno));
-  if (pid == 0) ExecChild(argv.data(), in_fd, out.fd(), err.fd(), report[1]);
-  setpgid(pid, pid);  // also here, so the group exists before any kill below
+  if (pid == 0) ExecChild(argv.data(), in_fd, out.fd(), err.fd(), report[1], parent, own_group_);
+  if (own_group_) setpgid(pid, pid);  // also here, so the group exists before any kill below
+  const int slot = core::RegisterChild(pid, own_group_);
+  const pid_t target = own_group_ ? -pid : pid;
   close(in_fd);
   close(report[1]);
   int child_errno = 0;
   bool exec_failed = read(report[0], &child_errno, sizeof child_errno) == sizeof child_errno;
   close(report[0]);
 
-  auto deadline = timeout > 0 ? start + std::chrono::duration_cast<Clock::duration>(
-                                            std::chrono::duration<double>(timeout))
-                              : Clock::time_point::max();
-  if (!WaitUntil(pid, deadline)) {
+  if (!WaitUntil(pid, Deadline(start, timeout))) {
+    // A short grace after SIGTERM, so that the limit holds to a tenth of a second.
     run.end = SolverRun::End::kTimedOut;
-    kill(-pid, SIGTERM);
-    if (!WaitUntil(pid, Clock::now() + std::chrono::seconds(1))) kill(-pid, SIGKILL);
+    kill(target, SIGTERM);
+    if (!WaitUntil(pid, Clock::now() + std::chrono::milliseconds(100))) kill(target, SIGKILL);
   }
-  kill(-pid, SIGKILL);  // whatever the solver left running in its group
+  if (own_group_) kill(target, SIGKILL);  // whatever the solver left running in its group
+  core::ReleaseChild(slot);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
@@ -245,8 +219,41 @@ std::vector<std::string> SplitCommand(const std::string& command) {
   return words;
 }
 
-std::unique_ptr<Solver> MakeExternalSolver(const std::string& command) {
-  return std::make_unique<ExternalSolver>(command);
+std::unique_ptr<Solver> MakeExternalSolver(const std::string& command, bool own_group) {
+  return std::make_unique<ExternalSolver>(command, own_group);
+}
+
+FormulaFile::FormulaFile(const std::string& path, const std::string& text) : path_(path) {
+  if (path != "-") return;
+  path_ = TempDir() + "/autonav-formula.XXXXXX.smt2";
+  int fd = -1;
+  {
+    HoldSignals hold;
+    fd = mkstemps(path_.data(), 5);
+    if (fd >= 0) slot_ = core::RegisterTemp(path_);
+  }
+  if (fd < 0) throw core::IoError(path_, std::string("cannot create: ") + std::strerror(errno));
+  size_t done = 0;
+  std::string failure;
+  while (done < text.size() && failure.empty()) {
+    ssize_t n = write(fd, text.data() + done, text.size() - done);
+    if (n > 0) done += static_cast<size_t>(n);
+    if (n < 0 && errno != EINTR) failure = std::strerror(errno);
+    if (n == 0) failure = "nothing written";
+  }
+  if (close(fd) != 0 && failure.empty()) failure = std::strerror(errno);
+  if (!failure.empty()) {
+    unlink(path_.c_str());
+    core::ReleaseTemp(slot_);
+    throw core::IoError(path_, "cannot write: " + failure);
+  }
+  copy_ = true;
+}
+
+FormulaFile::~FormulaFile() {
+  if (!copy_) return;
+  unlink(path_.c_str());
+  core::ReleaseTemp(slot_);
 }
 
 }  // namespace autonav::smt

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The built-in z3 back-end: the formula text goes through z3's SMT-LIB front end in this
-// process (Z3_eval_smtlib2_string), so the output is what the z3 executable prints.
+// The built-in z3 back-end: the formula text goes through z3's SMT-LIB front end
+// (Z3_eval_smtlib2_string) in a forked child (smt::Worker), so the output is what the z3
+// executable prints, and the parent stops it at the time limit by killing it.
 //
 // One difference has to be undone for that. Through the API, z3 4.8.12 creates the solver
 // before it reads `(set-logic ...)` and never recreates it, so the logic is ignored: a QF_LRA
@@ -14,20 +15,28 @@
 // SMT-LIB front end has no optimisation commands (it prints "unsupported"). Such a text goes to
 // z3's optimiser instead (Z3_optimize_from_string on everything before `(check-sat)`), and the
 // answer is printed as the executable prints it: sat, unsat or unknown, then the get-value list.
+#include <fcntl.h>
+#include <linux/audit.h>
+#include <linux/filter.h>
+#include <linux/seccomp.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <z3.h>
 
-#include <chrono>
-#include <condition_variable>
+#include <cerrno>
+#include <cstddef>
+#include <cstring>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "autonav/smt/objective.h"
+#include "autonav/smt/portfolio.h"
 #include "autonav/smt/solver.h"
 
 namespace autonav::smt {
@@ -52,43 +61,6 @@ class Z3Context {
 
  private:
   Z3_context context_;
-};
-
-// Calls Z3_interrupt on the context when `timeout` seconds pass before Stop().
-class Watchdog {
- public:
-  Watchdog(Z3_context context, double timeout) {
-    if (timeout <= 0) return;
-    thread_ = std::thread([this, context, timeout] {
-      std::unique_lock<std::mutex> lock(mutex_);
-      auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
-      if (!done_cv_.wait_until(lock, deadline, [this] { return done_; })) {
-        fired_ = true;
-        Z3_interrupt(context);
-      }
-    });
-  }
-  ~Watchdog() { Stop(); }
-  Watchdog(const Watchdog&) = delete;
-  Watchdog& operator=(const Watchdog&) = delete;
-
-  // Ends the watch; true if the deadline had passed and z3 was interrupted.
-  bool Stop() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      done_ = true;
-    }
-    done_cv_.notify_all();
-    if (thread_.joinable()) thread_.join();
-    return fired_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable done_cv_;
-  bool done_ = false;
-  bool fired_ = false;
-  std::thread thread_;
 };
 
 // The logic of the first `(set-logic L)` command that starts a line outside comments.
@@ -148,12 +120,6 @@ class LogicTactic {
   std::vector<std::pair<std::string, std::string>> previous_;
 };
 
-// z3's global parameters are process-wide: one built-in run at a time.
-std::mutex& RunMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
 // The symbols of the first `(get-value (a b ...))` command.
 std::vector<std::string> GetValueNames(const std::string& text) {
   std::vector<std::string> names;
@@ -199,40 +165,118 @@ std::string Optimize(Z3_context c, const std::string& text) {
   return out;
 }
 
-// One evaluation on `*context` under the process-wide lock, with the global parameters of
-// `logic` in force (the context is made here on first use, so that its solver is made under
-// them too) and the timeout's watchdog: what BuiltinZ3 and Z3Session share.
-template <typename Eval>
-SolverRun RunLocked(std::unique_ptr<Z3Context>* context, const std::string& logic, bool simplex,
-                    double timeout, Eval eval) {
-  SolverRun run;
-  auto start = std::chrono::steady_clock::now();
-  std::lock_guard<std::mutex> lock(RunMutex());
-  LogicTactic logic_tactic(logic, simplex);
-  if (!*context) *context = std::make_unique<Z3Context>();
-  Watchdog watchdog((*context)->get(), timeout);
-  run.output = eval((*context)->get());
-  if (watchdog.Stop()) run.end = SolverRun::End::kTimedOut;
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return run;
-}
-
 std::string Evaluate(Z3_context c, const std::string& text) {
   Z3_string output = Z3_eval_smtlib2_string(c, text.c_str());
   return output ? output : "";
+}
+
+// In the child, before z3 reads a formula: from here on every system call that opens, creates,
+// renames, removes or links a file, opens a socket or starts a program fails with EACCES, so no
+// formula reaches a file, whatever CheckBuiltinFormula let through (a lexer corner z3 reads
+// otherwise). z3 itself needs none of them. Where seccomp is missing the check is all there is.
+// stdout goes to /dev/null first: the output travels on the worker's socket, and z3 falls back
+// to the real stdout when it cannot open an output channel. stderr stays (z3's warnings).
+void ForbidFiles() {
+  const int null = open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null >= 0) {
+    dup2(null, STDOUT_FILENO);
+    close(null);
+  }
+#if defined(__x86_64__)
+  constexpr unsigned kArch = AUDIT_ARCH_X86_64;
+#elif defined(__aarch64__)
+  constexpr unsigned kArch = AUDIT_ARCH_AARCH64;
+#else
+  constexpr unsigned kArch = 0;
+#endif
+  static const unsigned kDenied[] = {
+      SYS_openat,   SYS_truncate, SYS_renameat,  SYS_renameat2, SYS_unlinkat,
+      SYS_mkdirat,  SYS_linkat,   SYS_symlinkat, SYS_mknodat,   SYS_fchmodat,
+      SYS_fchownat, SYS_execve,   SYS_execveat,  SYS_socket,    SYS_open_by_handle_at,
+#ifdef SYS_openat2
+      SYS_openat2,
+#endif
+#ifdef __x86_64__
+      SYS_open,     SYS_creat,    SYS_rename,    SYS_unlink,    SYS_mkdir,
+      SYS_rmdir,    SYS_link,     SYS_symlink,   SYS_mknod,     SYS_chmod,
+      SYS_chown,    SYS_lchown,
+#endif
+  };
+  if (kArch == 0) return;
+  const sock_filter kDeny = BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ERRNO | EACCES);
+  std::vector<sock_filter> f = {
+      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, arch)),
+      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, kArch, 1, 0), kDeny,
+      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, nr)),
+      // x32 system calls share x86-64's arch value: their numbers have bit 30 set.
+      BPF_JUMP(BPF_JMP | BPF_JGE | BPF_K, 0x40000000u, 0, 1), kDeny};
+  for (unsigned nr : kDenied) {
+    f.push_back(BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, nr, 0, 1));
+    f.push_back(kDeny);
+  }
+  f.push_back(BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ALLOW));
+  sock_fprog program{static_cast<unsigned short>(f.size()), f.data()};
+  if (prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) == 0)
+    prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &program);
+}
+
+// Z3_eval_smtlib2_string refuses this option ("option value cannot be modified after
+// initialization": the API context counts as initialised). For a formula that asks for unsat
+// cores the option is blanked out (line numbers stay) and z3's global `unsat_core` parameter,
+// which new contexts take, is set instead: in the child, so for this formula only.
+std::string TakeCoreOption(std::string text) {
+  static const std::string kCoreOption = "(set-option :produce-unsat-cores true)";
+  size_t at = text.find(kCoreOption);
+  if (at == std::string::npos) return text;
+  text.replace(at, kCoreOption.size(), kCoreOption.size(), ' ');
+  Z3_global_param_set("unsat_core", "true");
+  return text;
+}
+
+// The one-shot child's work: the whole formula in a fresh context.
+std::string EvaluateFormula(const std::string& formula) {
+  ForbidFiles();
+  const std::string text = TakeCoreOption(formula);
+  const bool objective = HasObjective(text);
+  LogicTactic logic_tactic(LogicOf(text), !objective);
+  Z3Context context;
+  return objective ? Optimize(context.get(), text) : Evaluate(context.get(), text);
+}
+
+// One request to a z3 worker, as a run: the reply is the output; a child killed at the deadline
+// timed out; one that ended without a reply crashed (a signal) or failed (its exit status).
+SolverRun Ask(Worker* worker, const std::string& request, Clock::time_point start, double timeout,
+              bool* replied) {
+  SolverRun run;
+  std::string reply;
+  Worker::Outcome outcome = worker->Call(request, Deadline(start, timeout), &reply);
+  *replied = outcome == Worker::Outcome::kReplied;
+  if (outcome == Worker::Outcome::kReplied) {
+    run.output = std::move(reply);
+  } else if (outcome == Worker::Outcome::kTimedOut) {
+    run.end = SolverRun::End::kTimedOut;
+  } else if (WIFSIGNALED(worker->wait_status())) {
+    run.end = SolverRun::End::kSignaled;
+    run.signal = WTERMSIG(worker->wait_status());
+  } else {
+    run.exit_status = WEXITSTATUS(worker->wait_status());
+    run.diagnostics = "the built-in z3's process ended without printing";
+  }
+  run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return run;
 }
 
 class BuiltinZ3 : public Solver {
  public:
   std::string name() const override { return "z3"; }
 
-  SolverRun Run(const std::string& /*path*/, const std::string& text, double timeout) override {
-    // A fresh context per run, so no state leaks from one formula to the next.
-    std::unique_ptr<Z3Context> context;
-    const bool objective = HasObjective(text);
-    return RunLocked(&context, LogicOf(text), !objective, timeout, [&](Z3_context c) {
-      return objective ? Optimize(c, text) : Evaluate(c, text);
-    });
+  SolverRun Run(const std::string& path, const std::string& text, double timeout) override {
+    CheckBuiltinFormula(text, path == "-" ? "<stdin>" : path);
+    const Clock::time_point start = Clock::now();
+    // A fresh child per run, so no state leaks from one formula to the next.
+    Worker worker([&text](const std::string&) { return EvaluateFormula(text); }, false);
+    bool replied = false;
+    return Ask(&worker, "", start, timeout, &replied);
   }
 };
 
@@ -241,9 +285,9 @@ class BuiltinZ3 : public Solver {
 std::unique_ptr<Solver> MakeBuiltinZ3() { return std::make_unique<BuiltinZ3>(); }
 
 struct Z3Session::Impl {
-  std::unique_ptr<Z3Context> context;  // made by the first Run
   std::string prefix;
   std::string logic;
+  std::unique_ptr<Worker> worker;  // started by the first Run, and again after a failed one
 };
 
 Z3Session::Z3Session(std::string prefix) : impl_(std::make_unique<Impl>()) {
@@ -254,10 +298,26 @@ Z3Session::Z3Session(std::string prefix) : impl_(std::make_unique<Impl>()) {
 Z3Session::~Z3Session() = default;
 
 SolverRun Z3Session::Run(const std::string& commands, double timeout) {
-  const bool first = !impl_->context;
-  return RunLocked(&impl_->context, impl_->logic, true, timeout, [&](Z3_context c) {
-    return Evaluate(c, first ? impl_->prefix + commands : commands);
-  });
+  const Clock::time_point start = Clock::now();
+  if (!impl_->worker) {
+    // The child's context, made under the logic's parameters on the first request, which also
+    // reads the prefix; it lives as long as the child.
+    const Impl* impl = impl_.get();
+    auto context = std::make_shared<std::unique_ptr<Z3Context>>();
+    impl_->worker = std::make_unique<Worker>(
+        [impl, context](const std::string& request) {
+          LogicTactic logic_tactic(impl->logic, true);
+          if (*context) return Evaluate((*context)->get(), request);
+          ForbidFiles();
+          *context = std::make_unique<Z3Context>();
+          return Evaluate((*context)->get(), impl->prefix + request);
+        },
+        false);
+  }
+  bool replied = false;
+  SolverRun run = Ask(impl_->worker.get(), commands, start, timeout, &replied);
+  if (!replied) impl_->worker.reset();
+  return run;
 }
 
 }  // namespace autonav::smt
