@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // an-solve: runs an SMT-LIB formula on the built-in z3 or any solver command.
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -17,6 +18,22 @@ using autonav::core::ExitCode;
 namespace smt = autonav::smt;
 
 namespace {
+
+// The largest formula read unless --max-formula-mb says otherwise. z3 needs 60-170 bytes of
+// memory per byte of formula (measured here: a 15 MB formula parses in 0.9 GB and is solved in
+// 2.5 GB), so a formula beyond 256 MiB could not be solved on most machines.
+constexpr double kDefaultMaxFormulaMb = 256;
+
+// --timeout: seconds >= 0, 0 or inf for no limit (NaN is refused).
+CLI::Validator TimeLimit() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double v = 0;
+        if ((autonav::core::ParseDouble(text, &v) && v >= 0) || text == "inf") return std::string();
+        return "must be a number of seconds >= 0, or inf, got '" + text + "'";
+      },
+      "SECONDS >= 0 or inf");
+}
 
 // M from the formula's `; autonav:` header, when it has a valid one.
 std::optional<int> Steps(const std::string& text, const std::string& name) {
@@ -37,7 +54,12 @@ int main(int argc, char** argv) {
       "of the way-points) for an-extract. The default solver is the built-in z3, which prints\n"
       "exactly what a `z3 plan.smt2` process prints. Any other --solver is a command: the\n"
       "formula's path is appended to it (or replaces a {} word; not added when the command has\n"
-      "-in), and stdin is the formula. The response file is written only for sat or unsat.",
+      "-in), and stdin is the formula. The response file is written only for sat or unsat.\n"
+      "The built-in z3 runs in a child process, killed at --timeout (parsing included), that can\n"
+      "open no file, and it refuses a formula with a command or option that could read or write\n"
+      "one ((include ...), (set-option :regular-output-channel ...), z3's own parameters): only\n"
+      "SMT-LIB 2.6's commands and standard options and z3's optimisation commands run. An\n"
+      "external solver gets the formula as it is, as when run by hand.",
       "  an-solve plan.smt2 -o response.txt\n"
       "  an-solve plan.smt2 -o response.txt --solver cvc5 --timeout 60\n"
       "  an-solve plan.smt2 --solver 'z3 -in' | an-extract plan.smt2 - -o plan.csv\n",
@@ -56,12 +78,20 @@ int main(int argc, char** argv) {
   app.add_option("--portfolio", portfolio,
                  "Solvers to run in parallel, separated by commas, e.g. z3,cvc5: the first sat "
                  "or unsat answer wins and the others are stopped");
-  app.add_option("--timeout", options.timeout, "Time limit in seconds; 0 for none")
+  app.add_option("--timeout", options.timeout,
+                 "Time limit in seconds over the whole run, parsing included; 0 or inf for none")
       ->capture_default_str()
-      ->check(autonav::app::AtLeast(0));
+      ->check(TimeLimit());
+  double max_formula_mb = kDefaultMaxFormulaMb;
+  app.add_option("--max-formula-mb", max_formula_mb,
+                 "Largest formula read, in MiB: a larger one (or /dev/zero) is refused once this "
+                 "much is read")
+      ->capture_default_str()
+      ->check(autonav::app::Above(0));
 
   return tool.Run(argc, argv, [&] {
-    std::string text = autonav::io::ReadAll(formula_path);
+    const double max_bytes = std::min(max_formula_mb * 1048576.0, 0x1p62);
+    std::string text = autonav::io::ReadAll(formula_path, static_cast<size_t>(max_bytes));
     std::string name = formula_path == "-" ? "<stdin>" : formula_path;
     if (!smt::HasCheckSat(text)) {
       throw autonav::core::InputError(name, 0,
