@@ -241,10 +241,13 @@ TEST(ModelCheckTest, TheTermLanguage) {
                           "(assert (xor p (<= 0 y_0 x_0) false))\n"
                           "(assert (=> p p big))\n");
   EXPECT_EQ(Check(f, "sat\n((x_0 5.5) (y_0 2.5) (n 3) (p false))").held, 5);
-  // get-value may print a defined constant: it must be its definition's value.
-  EXPECT_EQ(Check(f, "sat\n((x_0 5.5) (y_0 2.5) (n 3) (p false) (big true))").held, 5);
-  EXPECT_EQ(Refusal(f, "sat\n((x_0 5.5) (y_0 2.5) (n 3) (p false)\n (big false))"),
+  // get-value may ask for a defined constant: its value must be the definition's.
+  std::string g = f.substr(0, f.rfind("(check-sat)")) + "(get-value (big))\n";
+  EXPECT_EQ(Check(g, "sat\n((x_0 5.5) (y_0 2.5) (n 3) (p false) (big true))").held, 5);
+  EXPECT_EQ(Refusal(g, "sat\n((x_0 5.5) (y_0 2.5) (n 3) (p false)\n (big false))"),
             "r.txt:3: 'big' = false is not what the formula defines it to be");
+  EXPECT_EQ(Refusal(g, "sat\n((x_0 5.5) (y_0 2.5) (n 3) (p false))"),
+            "r.txt: no value for 'big', which the get-value on line 13 of the formula asks for");
   // The second assertion, unnamed: its number and line.
   EXPECT_EQ(Refusal(f, "sat\n((x_0 5.5) (y_0 2.5) (n 4) (p false))"),
             "r.txt: the model violates assertion 2 (line 9 of the formula) with x_0 = 5.5, n = 4");
@@ -287,6 +290,9 @@ TEST(ModelCheckTest, UnsupportedConstructsAreRefused) {
       Contains(refused("(assert (and x_0 y_0))\n"), "f.smt2:4: a Boolean was expected: x_0"));
   EXPECT_TRUE(Contains(refused("(check-sat)\n(assert true)\n"), "commands after (check-sat)"));
   EXPECT_TRUE(Contains(refused("(assert (> x_0 -1))\n"), "unknown symbol '-1'"));
+  EXPECT_TRUE(Contains(refused("(get-value ((+ x_0 1)))\n"),
+                       "f.smt2:4: the model check does not support get-value of anything but "
+                       "constants: (+ x_0 1)"));
 }
 
 TEST(ModelCheckTest, ABigResponseIsCheckedAndExtracted) {

@@ -312,13 +312,15 @@ TermValue TermEvaluator::Operator(const Sexpr& e, const std::string& op,
   if (op == "=" || op == "distinct") {  // chained: pairs in a row; distinct: every pair
     need(2, SIZE_MAX);
     all(args[0].boolean);
-    std::vector<TermValue> parts;
+    std::vector<TermValue> parts;  // the pairs that the known values do not decide
     for (size_t i = 0; i + 1 < args.size(); ++i) {
       size_t end = op == "=" ? i + 2 : args.size();
-      Charge(e, static_cast<long>(end - i));
+      Charge(e, 4 * static_cast<long>(end - i));
       for (size_t j = i + 1; j < end; ++j) {
         TermValue eq = Equal(args[i], args[j]);
-        parts.push_back(op == "=" ? std::move(eq) : Not(std::move(eq)));
+        if (op == "distinct") eq = Not(std::move(eq));
+        if (eq.holds.kind == LinearFormula::Kind::kFalse) return Truth(false);
+        if (eq.holds.kind != LinearFormula::Kind::kTrue) parts.push_back(std::move(eq));
       }
     }
     return Connect(true, std::move(parts));

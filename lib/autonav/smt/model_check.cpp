@@ -126,8 +126,9 @@ void ModelChecker::Command(const Sexpr& c) {
     arity(1);
     if (!c.items[1].IsList()) Fail(c.line, "malformed " + io::ShowSexpr(c));
     for (const Sexpr& t : c.items[1].items) {
-      if (t.kind != Sexpr::Kind::kAtom || !terms_.IsConstant(t.text)) {
-        Unsupported(t, "get-value of anything but declared constants");
+      if (t.kind != Sexpr::Kind::kAtom ||
+          (!terms_.IsConstant(t.text) && !function_results_.count(t.text))) {
+        Unsupported(t, "get-value of anything but constants");
       }
       get_values_.emplace_back(t.text, t.line);
     }
