@@ -4,7 +4,7 @@
 # Either way CTest runs every target once on the seed corpus (fuzz/seeds.py) and on every
 # finding kept in fuzz/regressions/<name>/.
 set(AUTONAV_FUZZ_TARGETS pgm map_yaml carmen obstacles plan trajectory particles movingai_map
-                         movingai_scen smt_response formula_header param_file)
+                         movingai_scen smt_response formula_header param_file extract)
 set(fuzz_corpus ${CMAKE_BINARY_DIR}/fuzz/corpus)
 
 if(NOT AUTONAV_FUZZ)
@@ -32,6 +32,9 @@ foreach(t ${AUTONAV_FUZZ_TARGETS})
   add_test(NAME fuzz/${t} COMMAND ${t}_fuzz ${replay} ${regressions} ${fuzz_corpus}/${t})
   set_tests_properties(fuzz/${t} PROPERTIES FIXTURES_REQUIRED fuzz_seeds)
 endforeach()
+
+# extract runs an-extract's path, from the smt stage (the model check and the plan).
+target_link_libraries(extract_fuzz PRIVATE autonav_smt)
 
 # `cmake --build B --target fuzzers` builds them all (make fuzz).
 list(TRANSFORM AUTONAV_FUZZ_TARGETS APPEND _fuzz OUTPUT_VARIABLE fuzz_executables)

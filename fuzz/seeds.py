@@ -33,6 +33,20 @@ def header(data):
     return b""
 
 
+def extract_pairs(path, formula):
+    """an-extract's inputs (fuzz/extract_fuzz.cpp): the formula, a NUL, a response to it. For a
+    formula of tests/data/formulas, what solvers answered (tests/data/responses/*-NAME.txt);
+    for a golden case's plan.smt2, the case's response.txt."""
+    if path.parent.name == "formulas":
+        responses = sorted((path.parent.parent / "responses").glob("*-" + path.stem + ".txt"))
+    else:
+        responses = [r for r in [path.parent / "response.txt"] if r.is_file()]
+    for response in responses:
+        both = formula + b"\0" + response.read_bytes()
+        if len(both) <= MAX_BYTES:
+            yield "extract", both
+
+
 def seeds(path):
     """(target, bytes) pairs for one file."""
     data = path.read_bytes()
@@ -46,6 +60,7 @@ def seeds(path):
         yield "movingai_scen", head(data)
     elif name.endswith(".smt2"):
         yield "formula_header", head(data)
+        yield from extract_pairs(path, data)
     elif name.endswith(".gz") and small:
         yield "carmen", data
     elif name.endswith((".clf", ".log")):
