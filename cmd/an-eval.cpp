@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 
+#include "autonav/app/checks.h"
 #include "autonav/app/tool.h"
 #include "autonav/core/format.h"
 #include "autonav/eval/eval_options.h"
@@ -155,7 +156,8 @@ int main(int argc, char** argv) {
                    "Revisits: farthest pose of another visit's scan, m")
       ->capture_default_str();
   scans->add_option("--resolution", f.scans.resolution, "Cell size of the neighbours' map, m")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(autonav::app::Within(0.005, 10));  // an-slam's range: a finer grid never ends
   scans->add_option("--max-dt", f.scans.max_dt, "Scan time to trajectory pose, s")
       ->capture_default_str();
 

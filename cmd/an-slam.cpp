@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   app.add_option("--trajectory", f.trajectory, "Trajectory CSV to write: t,x,y,theta per scan");
   app.add_option("--resolution", f.resolution, "Map and submap cell size, m")
       ->capture_default_str()
-      ->check(CLI::Range(0.005, 10.0));
+      ->check(autonav::app::Within(0.005, 10.0));
   app.add_option("--poses", f.poses, "Trajectory CSV of known robot poses: map with them, no SLAM");
   app.add_option("--max-dt", f.max_dt, "With --poses: largest scan-to-pose time difference, s")
       ->capture_default_str()
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
                  "Threads for loop closure, refinement and the check (0: all); the result is the "
                  "same for any count")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1024));
+      ->check(autonav::app::Within(0, 1024));
   app.add_flag(
       "--strict", f.strict,
       "Exit 1 when the map fails its own check (INCONSISTENT: its passes through one place "

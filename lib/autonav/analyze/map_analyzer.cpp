@@ -5,6 +5,7 @@
 
 #include "autonav/analyze/box_merger.h"
 #include "autonav/analyze/cover_method.h"
+#include "autonav/app/checks.h"
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
 
@@ -53,7 +54,7 @@ void AnalyzeOptions::Register(CLI::App& app) {
                  "Merge rectangles into their bounding box while its non-blocked share stays at "
                  "most this (0 keeps the cover exact)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(app::Within(0.0, 1.0));
 }
 
 void AnalyzeOptions::Validate() const {

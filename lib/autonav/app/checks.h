@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <string>
 
 #include "autonav/core/format.h"
@@ -30,6 +31,42 @@ inline CLI::Validator Above(double min) {
         return "must be a number > " + core::FormatFixed(min) + ", got '" + text + "'";
       },
       "> " + core::FormatFixed(min));
+}
+
+// The range every FLOAT option's value must lie in, whatever the option: no metric, weight or
+// duration of a navigation tool is beyond a billion or, unless zero, below a billionth, and
+// values there (1e300, 1e-300, inf, nan) overflowed into cell counts, loops that never end and
+// inf in the outputs. An option's own check narrows this further; Tool::Run applies it to every
+// FLOAT option given (and the tools that read option values from a file, to those).
+inline constexpr double kLargestOptionValue = 1e9;
+inline constexpr double kSmallestOptionValue = 1e-9;
+
+// "" when every comma-separated number of `text` is in the common range, else the message.
+inline std::string CommonRangeError(const std::string& name, const std::string& text) {
+  size_t from = 0;
+  for (;;) {
+    const size_t comma = text.find(',', from);
+    const std::string item = text.substr(from, comma == std::string::npos ? comma : comma - from);
+    double v;
+    const double a = core::ParseDouble(item, &v) ? std::abs(v) : -1;
+    if (!(a == 0 || (a >= kSmallestOptionValue && a <= kLargestOptionValue)))
+      return name + ": must be 0 or between 1e-9 and 1e9 in magnitude, got '" + item + "'";
+    if (comma == std::string::npos) return "";
+    from = comma + 1;
+  }
+}
+
+// A number in [lo, hi]. CLI::Range lets NaN through (every comparison with it is false): an-slam
+// --resolution nan then never ended.
+inline CLI::Validator Within(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) {
+        double v;
+        if (core::ParseDouble(text, &v) && v >= lo && v <= hi) return std::string();
+        return "must be a number in [" + core::FormatFixed(lo) + ", " + core::FormatFixed(hi) +
+               "], got '" + text + "'";
+      },
+      "in [" + core::FormatFixed(lo) + ", " + core::FormatFixed(hi) + "]");
 }
 
 }  // namespace autonav::app

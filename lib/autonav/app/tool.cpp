@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/app/tool.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <new>
@@ -37,9 +38,32 @@ void Tool::AddMapLimit(CLI::App* app) {
       ->check(AtLeast(1));
 }
 
+namespace {
+
+// Options whose values have a meaning of their own beyond the common range: a time limit may be
+// any positive number of seconds, or inf (no limit).
+bool OwnRange(const std::string& name) { return name == "--timeout"; }
+
+// Every FLOAT option given, in the common range (app/checks.h).
+void CheckNumericOptions(const CLI::App& app) {
+  for (const CLI::Option* option : app.get_options()) {
+    if (option->count() == 0 || option->get_type_name().rfind("FLOAT", 0) != 0) continue;
+    const std::string name = option->get_name(false, true);
+    if (OwnRange(name)) continue;
+    for (const std::string& text : option->results())
+      if (std::string error = CommonRangeError(name, text); !error.empty())
+        throw core::UsageError(error);
+  }
+  for (const CLI::App* sub : app.get_subcommands({}))
+    if (sub->parsed()) CheckNumericOptions(*sub);
+}
+
+}  // namespace
+
 int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body) {
   try {
     app_.parse(argc, argv);
+    CheckNumericOptions(app_);
   } catch (const CLI::CallForHelp&) {
     std::cout << app_.help();
     return 0;
@@ -52,6 +76,9 @@ int Tool::Run(int argc, char** argv, const std::function<core::ExitCode()>& body
   } catch (const CLI::ParseError& e) {
     std::cerr << name_ << ": error: " << OneLine(e.what()) << " (see --help)\n";
     return static_cast<int>(core::ExitCode::kBadInput);
+  } catch (const core::Error& e) {
+    std::cerr << name_ << ": error: " << OneLine(e.what()) << "\n";
+    return static_cast<int>(e.code());
   }
   // An interrupted run removes its temporaries (and kills its children) before it ends.
   core::InstallSignalCleanup();

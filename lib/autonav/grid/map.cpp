@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "autonav/core/saturate.h"
+
 namespace autonav::grid {
 
 Map::Map(int width, int height, double resolution, core::Vec2 origin, Cell fill)
@@ -12,9 +14,11 @@ Map::Map(int width, int height, double resolution, core::Vec2 origin, Cell fill)
       origin_(origin),
       cells_(static_cast<size_t>(width) * height, fill) {}
 
+// Saturated: a point a billion cells off the map (a huge robot radius, a far window) must stay
+// off it, not wrap into it as an int overflow did.
 void Map::WorldToCell(core::Vec2 p, int* i, int* j) const {
-  *i = static_cast<int>(std::floor((p.x - origin_.x) / resolution_));
-  *j = static_cast<int>(std::floor((p.y - origin_.y) / resolution_));
+  *i = core::FloorToInt((p.x - origin_.x) / resolution_);
+  *j = core::FloorToInt((p.y - origin_.y) / resolution_);
 }
 
 }  // namespace autonav::grid

@@ -50,7 +50,12 @@ MapYaml ParseMapYaml(std::istream& in, const std::string& source) {
   m.image = image.Scalar();
   YAML::Node res = require("resolution");
   m.resolution = NumberField(res, "resolution", source);
-  if (m.resolution <= 0) throw core::InputError(source, LineOf(res), "'resolution' must be > 0");
+  // A cell between a micrometre and a kilometre, a map within a million kilometres of its origin:
+  // beyond, a map's extent overflows (resolution 1e307 gave bounds=inf in every obstacle file).
+  if (!(m.resolution >= 1e-6 && m.resolution <= 1e3))
+    throw core::InputError(
+        source, LineOf(res),
+        "'resolution' must be in [0.000001, 1000] m, got '" + res.as<std::string>() + "'");
   YAML::Node origin = require("origin");
   if (!origin.IsSequence() || origin.size() != 3) {
     throw core::InputError(source, LineOf(origin), "'origin' must be [x, y, yaw]");
@@ -58,6 +63,8 @@ MapYaml ParseMapYaml(std::istream& in, const std::string& source) {
   m.origin_x = NumberField(origin[0], "origin", source);
   m.origin_y = NumberField(origin[1], "origin", source);
   m.origin_yaw = NumberField(origin[2], "origin", source);
+  if (!(std::abs(m.origin_x) <= 1e9 && std::abs(m.origin_y) <= 1e9))
+    throw core::InputError(source, LineOf(origin), "'origin' must lie within 1e9 m of 0, 0");
   if (m.origin_yaw != 0) {
     throw core::InputError(source, LineOf(origin),
                            "rotated maps (origin yaw != 0) are not supported");

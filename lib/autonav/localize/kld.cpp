@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/localize/kld.h"
+#include "autonav/core/saturate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -74,7 +75,7 @@ long long KldBound(long long bins, double err, double z) {
 PoseBins::PoseBins(double xy, double theta)
     : inv_xy_(1.0 / xy),
       theta_(theta),
-      theta_bins_(std::max(1, static_cast<int>(std::ceil(2 * std::numbers::pi / theta - 1e-9)))) {}
+      theta_bins_(std::max(1, core::CeilToInt(2 * std::numbers::pi / theta - 1e-9))) {}
 
 uint64_t PoseBins::Key(const core::Pose2& pose) const {
   const auto ix = static_cast<int64_t>(std::floor(pose.x * inv_xy_));

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "autonav/core/error.h"
+#include "autonav/core/saturate.h"
 
 namespace autonav::localize {
 namespace {
@@ -23,7 +24,7 @@ double LogAdd(double a, double b) {
 
 FreeSpace::FreeSpace(const grid::Map& map, double clearance) : map_(map) {
   const int w = map.width(), h = map.height();
-  const int k = static_cast<int>(std::lround(clearance / map.resolution()));
+  const int k = core::RoundToInt(clearance / map.resolution());
   // Prefix sums of the cells that are not free; a square is all free when its sum is 0.
   std::vector<int32_t> sum(static_cast<size_t>(w + 1) * (h + 1), 0);
   auto at = [&](int i, int j) -> int32_t& { return sum[static_cast<size_t>(j) * (w + 1) + i]; };

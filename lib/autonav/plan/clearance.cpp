@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "autonav/core/format.h"
+#include "autonav/core/saturate.h"
 #include "autonav/plan/segment_cells.h"
 
 namespace autonav::plan {
@@ -67,7 +68,7 @@ double PointRectDistance(core::Vec2 p, const core::Rect& r) {
 Clearance::Clearance(const grid::Map& map, bool unknown_blocks, double cap)
     : map_(map),
       cap_(std::max(cap, 0.0)),
-      cap_cells_(static_cast<int>(std::ceil(cap_ / map.resolution())) + 1),
+      cap_cells_(core::CeilToInt(cap_ / map.resolution()) + 1),
       blocked_(static_cast<size_t>(map.CellCount())),
       dist2_(static_cast<size_t>(map.CellCount())) {
   const auto& cells = map.cells();
@@ -147,7 +148,7 @@ bool Clearance::SegmentClear(core::Vec2 a, core::Vec2 b, double r) const {
   const float safe2 = r > 0 ? static_cast<float>(safe * safe) : 0.1f;  // r = 0: no blocked cell
   const double hit = rc - std::sqrt(0.5) - 2 * kTieCells;
   const float hit2 = hit > 0 ? static_cast<float>(hit * hit) : -1.0f;
-  const int span = static_cast<int>(std::ceil(rc)) + 1;
+  const int span = core::CeilToInt(rc) + 1;
   std::vector<std::pair<int, int>> rows;  // row intervals to test exactly, merged as they come
   auto cell = [&](int i, int j) {
     if (!map_.InBounds(i, j)) return true;  // outside the map nothing blocks (an-check)
@@ -206,8 +207,8 @@ bool Clearance::RowsClear(core::Vec2 a, core::Vec2 b, double r, int first, int l
   const double reach = r / res + kTieCells;  // distances below this collide (cell units)
   const double ylo = std::min(ay, by), yhi = std::max(ay, by);
   const int w = map_.width();
-  const int j0 = std::max({0, first, static_cast<int>(std::floor(ylo - reach)) - 1});
-  const int j1 = std::min({map_.height() - 1, last, static_cast<int>(std::floor(yhi + reach)) + 1});
+  const int j0 = std::max({0, first, core::FloorToInt(ylo - reach) - 1});
+  const int j1 = std::min({map_.height() - 1, last, core::FloorToInt(yhi + reach) + 1});
   const double limit = r + kTieCells * res, limit2 = limit * limit;
   auto collides = [&](int i, int j) {
     return i >= 0 && i < w && SegmentRectDistance2(a, b, map_.CellRect(i, j)) < limit2;
@@ -232,12 +233,12 @@ bool Clearance::RowsClear(core::Vec2 a, core::Vec2 b, double r, int first, int l
     if (t0 <= t1) {  // the segment crosses the band: a blocked cell over its x-range touches it
       double xa = ax + t0 * (bx - ax), xb = ax + t1 * (bx - ax);
       if (xa > xb) std::swap(xa, xb);
-      k0 = std::clamp(static_cast<int>(std::floor(xa - kTieCells)), 0, w - 1);
-      k1 = std::clamp(static_cast<int>(std::floor(xb + kTieCells)), 0, w - 1);
+      k0 = std::clamp(core::FloorToInt(xa - kTieCells), 0, w - 1);
+      k1 = std::clamp(core::FloorToInt(xb + kTieCells), 0, w - 1);
       if (xb + kTieCells >= 0 && xa - kTieCells <= w && right[k0] <= k1) return false;
     } else {  // the band lies beyond one end: the nearest point is that end
       double x = (j + 0.5 > yhi) == (ay > by) ? ax : bx;
-      k0 = k1 = std::clamp(static_cast<int>(std::floor(x)), 0, w - 1);
+      k0 = k1 = std::clamp(core::FloorToInt(x), 0, w - 1);
       if (Blocked(k0, j) && collides(k0, j)) return false;
     }
     // Distance to a square of this row is convex in its column, so the nearest blocked cell on
@@ -251,7 +252,7 @@ bool Clearance::RowsClear(core::Vec2 a, core::Vec2 b, double r, int first, int l
 std::string Clearance::DescribeNearestBlocked(core::Vec2 p, double r) const {
   int ci, cj;
   map_.WorldToCell(p, &ci, &cj);
-  const int w = static_cast<int>(std::ceil(r / map_.resolution())) + 1;
+  const int w = core::CeilToInt(r / map_.resolution()) + 1;
   double best = std::numeric_limits<double>::infinity();
   int bi = -1, bj = -1;
   for (int j = std::max(0, cj - w); j <= std::min(map_.height() - 1, cj + w); ++j) {

@@ -15,6 +15,7 @@
 #include "autonav/check/plan_checker.h"
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
+#include "autonav/core/saturate.h"
 #include "autonav/io/files.h"
 #include "autonav/io/formula_header.h"
 #include "autonav/io/obstacles_csv.h"
@@ -801,7 +802,7 @@ PlanResult SmtPlanner::Solve(const Query& query) {
 
   double linf =
       std::max(std::fabs(query.goal.x - query.start.x), std::fabs(query.goal.y - query.start.y));
-  report_.lower_bound = static_cast<int>(std::floor(linf / o.max_step)) + 1;
+  report_.lower_bound = core::FloorToInt(linf / o.max_step) + 1;
   // The start and goal against every rectangle and the bounds (throws as an-encode does).
   smt::EncodeOptions eo;
   eo.start = query.start;

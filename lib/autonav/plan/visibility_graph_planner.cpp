@@ -11,6 +11,7 @@
 
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
+#include "autonav/core/saturate.h"
 #include "autonav/plan/planner.h"
 #include "autonav/plan/search_space.h"
 #include "autonav/plan/segment_cells.h"
@@ -105,8 +106,8 @@ void VisibilityGraphPlanner::BuildBuckets() {
   const double side = std::max({area_.Width(), area_.Height(), 1e-9});
   const int n = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(blocking_.size()))));
   bucket_ = side / n;
-  bx_ = std::max(1, static_cast<int>(std::ceil(area_.Width() / bucket_)));
-  by_ = std::max(1, static_cast<int>(std::ceil(area_.Height() / bucket_)));
+  bx_ = std::max(1, core::CeilToInt(area_.Width() / bucket_));
+  by_ = std::max(1, core::CeilToInt(area_.Height() / bucket_));
   buckets_.assign(static_cast<size_t>(bx_) * by_, {});
   for (size_t k = 0; k < blocking_.size(); ++k) {
     const Rect& r = blocking_[k];
@@ -123,8 +124,8 @@ void VisibilityGraphPlanner::BuildBuckets() {
 int VisibilityGraphPlanner::Inside(Vec2 p) const {
   // A rectangle whose interior holds p is listed in p's bucket (points outside the bucket area
   // are outside every rectangle). The lowest index wins, for stable messages.
-  const int i = static_cast<int>(std::floor((p.x - area_.xmin) / bucket_));
-  const int j = static_cast<int>(std::floor((p.y - area_.ymin) / bucket_));
+  const int i = core::FloorToInt((p.x - area_.xmin) / bucket_);
+  const int j = core::FloorToInt((p.y - area_.ymin) / bucket_);
   int found = -1;
   for (int jj = std::max(0, j - 1); jj <= std::min(by_ - 1, j + 1); ++jj) {
     for (int ii = std::max(0, i - 1); ii <= std::min(bx_ - 1, i + 1); ++ii) {

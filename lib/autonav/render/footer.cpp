@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "autonav/core/format.h"
+#include "autonav/core/saturate.h"
 
 namespace autonav::render {
 namespace {
@@ -41,7 +42,7 @@ Style Style::For(int width, int height, int scale) {
   s.plan_width = std::max(2, side / 400);
   s.dot_radius = s.plan_width + 1;
   s.obstacle_width = std::clamp(scale / 10, 1, 4);
-  s.pad = static_cast<int>(std::lround(6 + 10 * s.font_scale));
+  s.pad = core::RoundToInt(6 + 10 * s.font_scale);
   return s;
 }
 
@@ -51,7 +52,7 @@ cv::Mat DrawFooter(int min_width, const Style& style, double pixels_per_metre,
   int baseline = 0;
   const int text_h = cv::getTextSize("Ag", kFont, fs, 1, &baseline).height;
   const int line_h = text_h + baseline + style.pad;
-  const int swatch = static_cast<int>(std::lround(text_h * 2.2));
+  const int swatch = core::RoundToInt(text_h * 2.2);
   auto text_w = [&](const std::string& t) {
     return cv::getTextSize(t, kFont, fs, 1, &baseline).width;
   };
@@ -63,7 +64,7 @@ cv::Mat DrawFooter(int min_width, const Style& style, double pixels_per_metre,
   std::vector<Item> items;
   // Scale bar.
   double metres = RoundLength(std::max(1e-6, std::min(width / 5.0, 240.0) / pixels_per_metre));
-  int bar = std::max(1, static_cast<int>(std::lround(metres * pixels_per_metre)));
+  int bar = std::max(1, core::RoundToInt(metres * pixels_per_metre));
   std::string bar_text = core::FormatFixed(metres, 3) + " m";
   items.push_back({bar + style.pad / 2 + text_w(bar_text), [=](cv::Mat* img, int x, int y) {
                      int t = std::max(2, text_h / 4);

@@ -11,6 +11,7 @@
 #include "autonav/app/checks.h"
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
+#include "autonav/core/saturate.h"
 #include "autonav/render/footer.h"
 
 namespace autonav::render {
@@ -36,12 +37,10 @@ class Projection {
   double Y(double y) const { return height_px_ - (y - origin_.y) * ppm_; }
   // Fixed-point pixel coordinates for the drawing calls (clamped far outside the image).
   cv::Point Fixed(core::Vec2 p) const {
-    auto f = [](double v) {
-      return static_cast<int>(std::lround(std::clamp(v, -1e6, 1e6) * kOne));
-    };
+    auto f = [](double v) { return core::RoundToInt(std::clamp(v, -1e6, 1e6) * kOne); };
     return {f(X(p.x)), f(Y(p.y))};
   }
-  int Length(double metres) const { return static_cast<int>(std::lround(metres * ppm_ * kOne)); }
+  int Length(double metres) const { return core::RoundToInt(metres * ppm_ * kOne); }
 
  private:
   core::Vec2 origin_;
@@ -68,10 +67,8 @@ cv::Mat MapImage(const grid::Map& map, int scale) {
 
 // Axis-aligned outline whose pixels lie inside the rectangle's own pixels.
 void Outline(cv::Mat* img, const Projection& p, const core::Rect& r, Color c, int thickness) {
-  int x0 = static_cast<int>(std::lround(p.X(r.xmin))),
-      x1 = static_cast<int>(std::lround(p.X(r.xmax)));
-  int y0 = static_cast<int>(std::lround(p.Y(r.ymax))),
-      y1 = static_cast<int>(std::lround(p.Y(r.ymin)));
+  int x0 = core::RoundToInt(p.X(r.xmin)), x1 = core::RoundToInt(p.X(r.xmax));
+  int y0 = core::RoundToInt(p.Y(r.ymax)), y1 = core::RoundToInt(p.Y(r.ymin));
   int t = std::max(1, std::min({thickness, (x1 - x0 + 1) / 2, (y1 - y0 + 1) / 2}));
   for (int k = 0; k < t; ++k) {
     cv::rectangle(*img, cv::Point(x0 + k, y0 + k), cv::Point(x1 - 1 - k, y1 - 1 - k), Bgr(c), 1,
@@ -81,10 +78,10 @@ void Outline(cv::Mat* img, const Projection& p, const core::Rect& r, Color c, in
 
 // Blends `c` at 40% over the pixels of rectangle r.
 void Fill(cv::Mat* img, const Projection& p, const core::Rect& r, Color c) {
-  int x0 = std::max(0, static_cast<int>(std::lround(p.X(r.xmin))));
-  int x1 = std::min(img->cols, static_cast<int>(std::lround(p.X(r.xmax))));
-  int y0 = std::max(0, static_cast<int>(std::lround(p.Y(r.ymax))));
-  int y1 = std::min(img->rows, static_cast<int>(std::lround(p.Y(r.ymin))));
+  int x0 = std::max(0, core::RoundToInt(p.X(r.xmin)));
+  int x1 = std::min(img->cols, core::RoundToInt(p.X(r.xmax)));
+  int y0 = std::max(0, core::RoundToInt(p.Y(r.ymax)));
+  int y1 = std::min(img->rows, core::RoundToInt(p.Y(r.ymin)));
   if (x0 >= x1 || y0 >= y1) return;
   cv::Mat roi = (*img)(cv::Rect(x0, y0, x1 - x0, y1 - y0));
   cv::Mat color(roi.size(), roi.type(), Bgr(c));
@@ -164,7 +161,7 @@ void DrawEnds(cv::Mat* img, const Projection& p, const std::vector<PlanLayer>& p
 void RenderOptions::Register(CLI::App& app) {
   app.add_option("--scale", scale, "Pixels per cell (0 = auto, about 1000 px on the long side)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 64));
+      ->check(app::Within(0, 64));
   app.add_option("--inflate", inflate,
                  "Also outline each obstacle inflated by this radius (metres)")
       ->check(autonav::app::AtLeast(0));
@@ -173,8 +170,7 @@ void RenderOptions::Register(CLI::App& app) {
 int RenderOptions::ScaleFor(int width, int height) const {
   if (scale > 0) return scale;
   int side = std::max({width, height, 1});
-  return std::clamp(static_cast<int>(std::lround(static_cast<double>(target_side) / side)), 1,
-                    max_scale);
+  return std::clamp(core::RoundToInt(static_cast<double>(target_side) / side), 1, max_scale);
 }
 
 std::vector<uint8_t> RenderPng(const Scene& scene, const RenderOptions& options) {

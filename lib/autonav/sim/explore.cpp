@@ -73,6 +73,7 @@ ExploreResult Explore(const ExploreOptions& options, const grid::Map& world,
     throw core::UsageError("--coverage must be in (0, 1]");
   }
   if (!(options.duration > 0)) throw core::UsageError("--duration must be positive");
+  options.sim.CheckSteps(options.duration, "--duration");
   if (!(options.belief_resolution > 0)) throw core::UsageError("--belief-resolution must be > 0");
   auto policy = MakeExplorePolicy(options.policy);
   for (const auto& [key, value] : options.params) policy->params().Set(options.policy, key, value);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/sim/explore_map.h"
+#include "autonav/core/saturate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +16,7 @@ constexpr uint8_t kSeen = 2;
 ExploreMap::ExploreMap(const grid::Map& world, core::Vec2 start, double belief_resolution)
     : world_(world),
       state_(static_cast<size_t>(world.CellCount()), 0),
-      factor_(std::max(1, static_cast<int>(std::lround(belief_resolution / world.resolution())))),
+      factor_(std::max(1, core::RoundToInt(belief_resolution / world.resolution()))),
       belief_((world.width() + factor_ - 1) / factor_, (world.height() + factor_ - 1) / factor_,
               world.resolution() * factor_, world.origin(), grid::Cell::kUnknown) {
   FloodReachable(start);
@@ -59,10 +60,10 @@ void ExploreMap::Hit(int i, int j) { belief_.set(i / factor_, j / factor_, grid:
 void ExploreMap::MarkFootprint(core::Vec2 p, double radius) {
   const double res = belief_.resolution();
   const core::Vec2 o = belief_.origin();
-  const int i0 = static_cast<int>(std::floor((p.x - radius - o.x) / res));
-  const int i1 = static_cast<int>(std::floor((p.x + radius - o.x) / res));
-  const int j0 = static_cast<int>(std::floor((p.y - radius - o.y) / res));
-  const int j1 = static_cast<int>(std::floor((p.y + radius - o.y) / res));
+  const int i0 = core::FloorToInt((p.x - radius - o.x) / res);
+  const int i1 = core::FloorToInt((p.x + radius - o.x) / res);
+  const int j0 = core::FloorToInt((p.y - radius - o.y) / res);
+  const int j1 = core::FloorToInt((p.y + radius - o.y) / res);
   for (int j = std::max(0, j0); j <= std::min(belief_.height() - 1, j1); ++j) {
     for (int i = std::max(0, i0); i <= std::min(belief_.width() - 1, i1); ++i) {
       // Only blocks wholly inside the disc: the robot's body says nothing about its surroundings.

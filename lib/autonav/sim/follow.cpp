@@ -108,6 +108,7 @@ FollowResult Follow(const FollowOptions& options, const grid::Map& world, const 
   const double duration = options.duration > 0
                               ? options.duration
                               : 60 + 4 * pursuit.length() / options.sim.robot.max_speed;
+  options.sim.CheckSteps(duration, options.duration > 0 ? "--duration" : "the plan's drive time");
   if (log && !options.header.empty()) log->Comment(options.header);
   Simulator sim(options.sim, w, start, log, truth);
   sim.Start();

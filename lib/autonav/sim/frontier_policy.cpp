@@ -11,6 +11,7 @@
 #include <numbers>
 #include <queue>
 
+#include "autonav/core/saturate.h"
 #include "autonav/plan/grid_graph.h"
 #include "autonav/sim/explore_policy.h"
 
@@ -220,7 +221,7 @@ void FrontierPolicy::MarkGoals(const grid::Map& belief) {
   const plan::GridGraph& g = *graph_;
   goal_frontier_.assign(g.padded_size(), -1);
   const double view = sim_.robot.radius + margin_ + 3 * belief.resolution();
-  const int reach = static_cast<int>(std::ceil(view / belief.resolution()));
+  const int reach = core::CeilToInt(view / belief.resolution());
   const int w = belief.width();
   for (int f : Frontiers(belief)) {
     const int i = f % w, j = f / w;
@@ -240,7 +241,7 @@ NodeId FrontierPolicy::StartNode(core::Vec2 p) const {
   int x, y;
   if (!g.NodeAt(p, &x, &y)) return kNone;
   if (g.Free(x, y)) return g.Id(x, y);
-  const int reach = static_cast<int>(std::ceil(0.5 / g.step()));
+  const int reach = core::CeilToInt(0.5 / g.step());
   NodeId best = kNone;
   double best_d = kInf;
   for (int v = y - reach; v <= y + reach; ++v) {

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "autonav/core/error.h"
+#include "autonav/core/saturate.h"
 
 namespace autonav::sim {
 namespace {
@@ -74,7 +75,7 @@ core::Pose2 DeadReckon(const core::Pose2& from, const core::Pose2& to, const cor
   const double dtheta = core::NormalizeAngle(to.theta - from.theta);
   const double steps =
       std::max(std::hypot(dx, dy) / noise.step_trans, std::abs(dtheta) / noise.step_rot);
-  const int n = std::max(1, static_cast<int>(std::ceil(steps - 1e-9)));
+  const int n = std::max(1, core::CeilToInt(steps - 1e-9));
   core::Pose2 odom = odometry, prev = from;
   for (int k = 1; k <= n; ++k) {
     double s = static_cast<double>(k) / n;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "autonav/sim/sim_options.h"
 
+#include "autonav/app/checks.h"
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
 #include "autonav/io/param_file.h"
@@ -11,37 +12,9 @@ namespace {
 
 using core::FormatFixed;
 
-// Value checks with plain messages ("--rate: must be a number > 0, got '-5'").
-CLI::Validator Above(double min) {
-  return CLI::Validator(
-      [min](std::string& text) {
-        double v;
-        if (core::ParseDouble(text, &v) && v > min) return std::string();
-        return "must be a number > " + FormatFixed(min) + ", got '" + text + "'";
-      },
-      "> " + FormatFixed(min));
-}
-
-CLI::Validator AtLeast(double min) {
-  return CLI::Validator(
-      [min](std::string& text) {
-        double v;
-        if (core::ParseDouble(text, &v) && v >= min) return std::string();
-        return "must be a number >= " + FormatFixed(min) + ", got '" + text + "'";
-      },
-      ">= " + FormatFixed(min));
-}
-
-CLI::Validator Within(double lo, double hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) {
-        double v;
-        if (core::ParseDouble(text, &v) && v >= lo && v <= hi) return std::string();
-        return "must be a number in [" + FormatFixed(lo) + ", " + FormatFixed(hi) + "], got '" +
-               text + "'";
-      },
-      "in [" + FormatFixed(lo) + ", " + FormatFixed(hi) + "]");
-}
+using app::Above;
+using app::AtLeast;
+using app::Within;
 
 std::string Join(std::initializer_list<double> values) {
   std::string text;
@@ -231,6 +204,10 @@ void ApplyParamFile(CLI::App* app, const std::string& path) {
     } catch (const CLI::Error& e) {
       throw core::InputError(path, p.line, e.what());
     }
+    // The range Tool::Run gives the command line's values, after the option's own check.
+    if (opt->get_type_name().rfind("FLOAT", 0) == 0)
+      if (std::string error = app::CommonRangeError("--" + p.key, p.value); !error.empty())
+        throw core::InputError(path, p.line, error);
   }
 }
 

@@ -37,6 +37,14 @@ void SimOptions::Validate() const {
   }
 }
 
+void SimOptions::CheckSteps(double duration, const std::string& what) const {
+  const double steps = duration / dt;
+  if (steps > kMaxSteps)
+    throw core::UsageError(what + " / --dt: " + core::FormatFixed(steps, 0) +
+                           " simulation steps, more than the " + core::FormatFixed(kMaxSteps, 0) +
+                           " a run may take; raise --dt or shorten the run");
+}
+
 void SimOptions::NoiseOff() {
   lidar.range_noise = lidar.dropout = lidar.max_range_prob = 0;
   odometry.alpha1 = odometry.alpha2 = odometry.alpha3 = odometry.alpha4 = 0;

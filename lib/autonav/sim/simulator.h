@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "autonav/core/laser_scan.h"
@@ -25,6 +26,10 @@ struct SimOptions {
   bool odom_from_zero = false;  // odometry frame starts at (0, 0, 0), not at the true start
 
   void Validate() const;  // throws core::UsageError
+  // Refuses a run of more than kMaxSteps steps of dt (a tiny --dt under a long --duration never
+  // ended); `what` names the duration's source.
+  void CheckSteps(double duration, const std::string& what) const;
+  static constexpr double kMaxSteps = 1e8;
   // Turns off range noise, dropouts, missed echoes and odometry error.
   void NoiseOff();
 };

@@ -8,6 +8,7 @@
 
 #include "autonav/core/error.h"
 #include "autonav/core/format.h"
+#include "autonav/core/saturate.h"
 
 namespace autonav::smt {
 namespace {
@@ -55,7 +56,11 @@ void CheckValues(const EncodeOptions& o) {
   if (o.steps > kMaxSteps) {
     throw core::UsageError("--steps must be at most " + std::to_string(kMaxSteps));
   }
-  if (!(o.max_step > 0)) throw core::UsageError("--max-step must be positive");
+  // A move under a tenth of a millimetre means nothing to a robot, and the geodesic pruning's grid
+  // of such moves (cells of max_step / 8) made a 2 m map take minutes.
+  if (!(o.max_step >= 1e-4 && o.max_step <= 1e6))
+    throw core::UsageError("--max-step must be in [0.0001, 1000000] m, got " +
+                           core::FormatFixed(o.max_step, 12));
   if (!(o.inflate >= 0)) throw core::UsageError("--inflate must not be negative");
   if (!(o.margin >= 0)) throw core::UsageError("--margin must not be negative");
   if (o.objective != "none" && o.objective != "length") {
@@ -125,8 +130,8 @@ class ReachGrid {
  public:
   // Over `w`: the way-point bounds, or a part of them that holds every path that matters.
   ReachGrid(const Problem& p, double h, const core::Rect& w) : h_(h), origin_{w.xmin, w.ymin} {
-    nx_ = std::max(1, static_cast<int>(std::ceil(w.Width() / h)));
-    ny_ = std::max(1, static_cast<int>(std::ceil(w.Height() / h)));
+    nx_ = std::max(1, core::CeilToInt(w.Width() / h));
+    ny_ = std::max(1, core::CeilToInt(w.Height() / h));
     blocked_.assign(Size(), 0);
     for (const core::Rect& r : p.inflated) {
       auto [i0, i1] = Range(r.xmin, r.xmax, origin_.x, nx_);
@@ -151,8 +156,8 @@ class ReachGrid {
   // The cells whose closed squares meet [lo, hi] (widened by kReachSlack), clamped to the grid;
   // empty (first > second) when the interval lies beyond it.
   std::pair<int, int> Range(double lo, double hi, double origin, int n) const {
-    int a = static_cast<int>(std::floor((lo - kReachSlack - origin) / h_)) - 1;
-    int b = static_cast<int>(std::floor((hi + kReachSlack - origin) / h_));
+    int a = core::FloorToInt((lo - kReachSlack - origin) / h_) - 1;
+    int b = core::FloorToInt((hi + kReachSlack - origin) / h_);
     return {std::max(a, 0), std::min(b, n - 1)};
   }
   std::pair<int, int> XRange(double lo, double hi) const { return Range(lo, hi, origin_.x, nx_); }
