@@ -192,9 +192,13 @@ class Fixtures:
             field("map-origin-inf", "origin: [0, 0, 0]", "origin: [.inf, 0, 0]", "nan",
                   "'origin' must be a number", 3),
             field("map-res-neg", "resolution: 0.1", "resolution: -0.1", "range",
-                  "'resolution' must be > 0", 2),
+                  r"'resolution' must be in \[0.000001, 1000\] m", 2),
             field("map-res-zero", "resolution: 0.1", "resolution: 0", "range",
-                  "'resolution' must be > 0", 2),
+                  r"'resolution' must be in \[0.000001, 1000\] m", 2),
+            field("map-res-huge", "resolution: 0.1", "resolution: 1e307", "range",
+                  r"'resolution' must be in \[0.000001, 1000\] m, got '1e307'", 2),
+            field("map-origin-far", "origin: [0, 0, 0]", "origin: [1e300, 0, 0]", "range",
+                  "'origin' must lie within 1e9 m of 0, 0", 3),
             field("map-occ-high", "occupied_thresh: 0.65", "occupied_thresh: 1.5", "range",
                   "thresholds must satisfy", 5),
             field("map-free-neg", "free_thresh: 0.196", "free_thresh: -0.1", "range",
@@ -300,6 +304,16 @@ class Fixtures:
              "rectangle has xmin > xmax or ymin > ymax"),
             ("range", "id-order", lambda l, r: r(5, "id", "0"), lambda a, b: 5,
              "id 0 out of order: expected 1"),
+            # The map's extent in a comment: a malformed one was silently ignored.
+            ("field", "bounds-malformed",
+             lambda l, r: "\n".join(x.replace("# bounds=0,0,2,2", "# bounds=0,0,2") for x in l)
+             + "\n", lambda a, b: None, "'# bounds=0,0,2': expected '# bounds=XMIN,YMIN,XMAX,YMAX'"),
+            ("nan", "bounds-nan",
+             lambda l, r: "\n".join(x.replace("# bounds=0,0,2,2", "# bounds=0,0,nan,2") for x in l)
+             + "\n", lambda a, b: None, "'# bounds=0,0,nan,2': expected"),
+            ("range", "bounds-empty",
+             lambda l, r: "\n".join(x.replace("# bounds=0,0,2,2", "# bounds=2,0,0,2") for x in l)
+             + "\n", lambda a, b: None, "'# bounds=2,0,0,2': expected .* with XMIN < XMAX"),
         ])
 
     def trajectory_variants(self, good_name, kind):

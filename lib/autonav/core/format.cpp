@@ -20,6 +20,21 @@ std::string FormatFixed(double value, int decimals) {
   return s;
 }
 
+std::string EscapeControl(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+      continue;
+    }
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "\\x%02x", u);
+    out += hex;
+  }
+  return out;
+}
+
 bool ParseDouble(const std::string& text, double* value) {
   if (text.empty()) return false;
   const char* begin = text.c_str();

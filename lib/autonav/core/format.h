@@ -10,6 +10,11 @@ namespace autonav::core {
 // exact to the printed digits, so a value read back and printed again gives the same text.
 std::string FormatFixed(double value, int decimals = 6);
 
+// `text` with every control byte (newline, CR, NUL, DEL...) written as \xNN: what goes into a
+// comment of a text artifact must stay on its line (a file name with a newline in it would
+// otherwise start a command of a formula or a row of a CSV).
+std::string EscapeControl(const std::string& text);
+
 // Parses a whole string as a finite double; false on trailing junk, empty text, inf or nan.
 bool ParseDouble(const std::string& text, double* value);
 

@@ -292,7 +292,9 @@ bool CarmenLogInput::truncated() const {
 CarmenLogWriter::CarmenLogWriter(std::ostream& out, std::string host, int range_decimals)
     : out_(out), host_(std::move(host)), range_decimals_(range_decimals) {}
 
-void CarmenLogWriter::Comment(const std::string& text) { out_ << "# " << text << "\n"; }
+void CarmenLogWriter::Comment(const std::string& text) {
+  out_ << "# " << core::EscapeControl(text) << "\n";
+}
 
 void CarmenLogWriter::Param(const std::string& name, const std::string& value) {
   out_ << "PARAM " << name << " " << value << " " << host_ << " 0\n";

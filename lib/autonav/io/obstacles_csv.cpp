@@ -3,6 +3,7 @@
 
 #include <ostream>
 
+#include "autonav/core/error.h"
 #include "autonav/core/format.h"
 #include "autonav/io/csv.h"
 #include "autonav/io/files.h"
@@ -15,10 +16,19 @@ core::Obstacles ReadObstacles(std::istream& in, const std::string& source) {
   core::Obstacles obstacles;
   obstacles.comments = csv.comments();
   for (const auto& c : obstacles.comments) {
+    if (c.rfind("bounds", 0) != 0) continue;
+    // The map's extent, which the encoders keep every way-point inside: a malformed one ignored
+    // silently gave formulas without the bound.
     double b[4];
-    if (c.rfind("bounds=", 0) == 0 && core::ParseNumberList(c.substr(7), 4, b)) {
-      obstacles.bounds = core::Rect{b[0], b[1], b[2], b[3]};
-    }
+    if (c.rfind("bounds=", 0) != 0 || !core::ParseNumberList(c.substr(7), 4, b) ||
+        !(b[0] < b[2] && b[1] < b[3]))
+      throw core::InputError(source, 0,
+                             "'# " + c +
+                                 "': expected '# bounds=XMIN,YMIN,XMAX,YMAX' with XMIN < "
+                                 "XMAX and YMIN < YMAX");
+    if (obstacles.bounds)
+      throw core::InputError(source, 0, "'# " + c + "': a second bounds comment");
+    obstacles.bounds = core::Rect{b[0], b[1], b[2], b[3]};
   }
   int id = csv.Column("id"), x0 = csv.Column("xmin"), y0 = csv.Column("ymin");
   int x1 = csv.Column("xmax"), y1 = csv.Column("ymax");
@@ -35,7 +45,7 @@ core::Obstacles ReadObstacles(std::istream& in, const std::string& source) {
 }
 
 void WriteObstacles(std::ostream& out, const core::Obstacles& obstacles) {
-  for (const auto& c : obstacles.comments) out << "# " << c << "\n";
+  for (const auto& c : obstacles.comments) out << "# " << core::EscapeControl(c) << "\n";
   out << "id,xmin,ymin,xmax,ymax\n";
   for (size_t k = 0; k < obstacles.rects.size(); ++k) {
     const core::Rect& r = obstacles.rects[k];

@@ -5,6 +5,8 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "autonav/core/format.h"
+
 namespace autonav::io {
 namespace {
 
@@ -60,11 +62,13 @@ void AppendTerm(const smt::Term& t, std::string* out) {
   *out += ')';
 }
 
-// A quoted-symbol body may not contain '|' or '\'.
+// A quoted-symbol body may not contain '|' or '\' (they would end it); control bytes are
+// replaced too, so that the :source line stays one line.
 std::string QuotedSymbolText(const std::string& s) {
   std::string r = s;
   for (char& c : r) {
-    if (c == '|' || c == '\\' || c == '\n' || c == '\r') c = '_';
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '|' || c == '\\' || u < 0x20 || u == 0x7f) c = '_';
   }
   return r;
 }
@@ -97,7 +101,11 @@ std::string SmtLibTerm(const smt::Term& term) {
   return text;
 }
 
-std::string SmtLibComment(const std::string& line) { return line.empty() ? ";" : "; " + line; }
+// A comment ends at the line's end: a newline in a file name (an obstacles CSV named
+// "x.csv\n(assert false)\n; ") would start a command.
+std::string SmtLibComment(const std::string& line) {
+  return line.empty() ? ";" : "; " + core::EscapeControl(line);
+}
 
 std::string SmtLibDeclareBool(const std::string& name) {
   return "(declare-const " + name + " Bool)";
