@@ -58,11 +58,16 @@ int main(int argc, char** argv) {
                                                         response, response_file.name());
     const smt::ModelCheck& check = result.check;
     if (!check.undecided.empty()) {
-      std::string first = check.undecided.front();
       tool.Warn(response_file.name() + ": " + std::to_string(check.undecided.size()) + " of " +
                 std::to_string(check.assertions) +
-                " assertions not decided exactly, taken on the solver's word (first: " + first +
-                ")");
+                " assertions not decided exactly, taken on the solver's word (first: " +
+                check.undecided.front() + ")");
+    }
+    if (tool.verbose() && response.answer == autonav::io::SmtAnswer::kSat) {
+      tool.Info("model check: " + std::to_string(check.held) + " of " +
+                std::to_string(check.assertions) + " assertions hold exactly (" +
+                std::to_string(check.completed) +
+                " for some values of constants the response leaves out)");
     }
 
     autonav::core::Stats stats;
