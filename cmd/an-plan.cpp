@@ -72,9 +72,9 @@ struct Flags {
     app.add_option("--encoding", smt.encoding, "smt: an-encode --encoding")->capture_default_str();
     app.add_option("--solver", smt.solver, "smt: z3 (built-in) or a solver command (an-solve)")
         ->capture_default_str();
-    app.add_option("--timeout", smt.timeout, "smt: seconds per solver query; 0 for none")
+    app.add_option("--timeout", smt.timeout, "smt: seconds per solver query; 0 or inf for none")
         ->capture_default_str()
-        ->check(autonav::app::AtLeast(0));
+        ->check(autonav::app::TimeLimit());
     app.add_option("--keep-formulas", smt.keep_formulas,
                    "smt: write every formula and response tried into this directory");
     app.add_option("--objective", smt.objective,

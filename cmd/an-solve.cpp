@@ -24,17 +24,6 @@ namespace {
 // 2.5 GB), so a formula beyond 256 MiB could not be solved on most machines.
 constexpr double kDefaultMaxFormulaMb = 256;
 
-// --timeout: seconds >= 0, 0 or inf for no limit (NaN is refused).
-CLI::Validator TimeLimit() {
-  return CLI::Validator(
-      [](std::string& text) {
-        double v = 0;
-        if ((autonav::core::ParseDouble(text, &v) && v >= 0) || text == "inf") return std::string();
-        return "must be a number of seconds >= 0, or inf, got '" + text + "'";
-      },
-      "SECONDS >= 0 or inf");
-}
-
 // M from the formula's `; autonav:` header, when it has a valid one.
 std::optional<int> Steps(const std::string& text, const std::string& name) {
   std::istringstream in(text);
@@ -81,7 +70,7 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", options.timeout,
                  "Time limit in seconds over the whole run, parsing included; 0 or inf for none")
       ->capture_default_str()
-      ->check(TimeLimit());
+      ->check(autonav::app::TimeLimit());
   double max_formula_mb = kDefaultMaxFormulaMb;
   app.add_option("--max-formula-mb", max_formula_mb,
                  "Largest formula read, in MiB: a larger one (or /dev/zero) is refused once this "
@@ -91,7 +80,8 @@ int main(int argc, char** argv) {
 
   return tool.Run(argc, argv, [&] {
     const double max_bytes = std::min(max_formula_mb * 1048576.0, 0x1p62);
-    std::string text = autonav::io::ReadAll(formula_path, static_cast<size_t>(max_bytes));
+    std::string text =
+        autonav::io::ReadAll(formula_path, static_cast<size_t>(max_bytes), "--max-formula-mb");
     std::string name = formula_path == "-" ? "<stdin>" : formula_path;
     if (!smt::HasCheckSat(text)) {
       throw autonav::core::InputError(name, 0,

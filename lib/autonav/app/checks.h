@@ -56,6 +56,18 @@ inline std::string CommonRangeError(const std::string& name, const std::string& 
   }
 }
 
+// A time limit: seconds >= 0, 0 or inf for none (NaN is refused). Any positive value works: the
+// solver layer turns it into a deadline with saturation (smt::Deadline).
+inline CLI::Validator TimeLimit() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double v = 0;
+        if ((core::ParseDouble(text, &v) && v >= 0) || text == "inf") return std::string();
+        return "must be a number of seconds >= 0, or inf, got '" + text + "'";
+      },
+      "SECONDS >= 0 or inf");
+}
+
 // A number in [lo, hi]. CLI::Range lets NaN through (every comparison with it is false): an-slam
 // --resolution nan then never ended.
 inline CLI::Validator Within(double lo, double hi) {

@@ -103,8 +103,8 @@ void ForgetInheritedCleanup() {
   g_caught.store(0);
 }
 
-void DieWithParent(pid_t parent) {
-  prctl(PR_SET_PDEATHSIG, SIGKILL);
+void DieWithParent(pid_t parent, int signal) {
+  prctl(PR_SET_PDEATHSIG, signal);
   if (getppid() != parent) _exit(128 + SIGKILL);  // the parent died before prctl took effect
 }
 

@@ -33,9 +33,11 @@ void ReleaseChild(int slot);
 // In a forked child: drops the registrations inherited from the parent.
 void ForgetInheritedCleanup();
 
-// In a forked child, before exec or before running library code: asks the kernel to kill this
-// process when its parent dies (even by SIGKILL), and ends it now when the parent is already
-// gone. `parent` is getpid() of the parent, taken before fork().
-void DieWithParent(pid_t parent);
+// In a forked child, before exec or before running library code: asks the kernel to send
+// `signal` to this process when its parent dies (even by SIGKILL), and ends it now when the
+// parent is already gone. `parent` is getpid() of the parent, taken before fork(). A child that
+// has children of its own (registered here) takes SIGTERM, so that its handler kills them too;
+// a process about to exec takes SIGKILL.
+void DieWithParent(pid_t parent, int signal = 9 /* SIGKILL */);
 
 }  // namespace autonav::core

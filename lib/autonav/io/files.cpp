@@ -249,16 +249,20 @@ void CheckDistinctPaths(const std::vector<NamedPath>& inputs,
   }
 }
 
-std::string ReadAll(const std::string& path, size_t max_bytes) {
+std::string ReadAll(const std::string& path, size_t max_bytes, const std::string& limit_option) {
   InputFile in(path);
   std::string text;
   char buffer[65536];
   while (in.stream()) {
     in.stream().read(buffer, sizeof buffer);
     text.append(buffer, static_cast<size_t>(in.stream().gcount()));
-    if (text.size() > max_bytes)
-      throw core::IoError(in.name(), "larger than " + std::to_string(max_bytes >> 20) +
-                                         " MiB, the limit for this input");
+    if (text.size() > max_bytes) {
+      const std::string limit = max_bytes >= (size_t{1} << 20)
+                                    ? std::to_string(max_bytes >> 20) + " MiB"
+                                    : std::to_string(max_bytes) + " bytes";
+      throw core::IoError(in.name(), "larger than " + limit + ", the limit for this input" +
+                                         (limit_option.empty() ? "" : " (" + limit_option + ")"));
+    }
   }
   if (in.stream().bad()) throw core::IoError(in.name(), "read failed");
   return text;

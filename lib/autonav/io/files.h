@@ -87,8 +87,10 @@ inline constexpr size_t kDefaultMaxFileBytes = size_t{1} << 30;  // 1 GiB
 inline constexpr size_t kMaxLineBytes = size_t{16} << 20;        // 16 MiB
 
 // Reads a whole file or stdin ("-"); a file longer than max_bytes is refused (core::IoError)
-// after reading max_bytes + 1 bytes, not all of it.
-std::string ReadAll(const std::string& path, size_t max_bytes = kDefaultMaxFileBytes);
+// after reading max_bytes + 1 bytes, not all of it; the message names `limit_option`, the
+// option that raises the limit, when there is one.
+std::string ReadAll(const std::string& path, size_t max_bytes = kDefaultMaxFileBytes,
+                    const std::string& limit_option = "");
 
 // std::getline with a limit: false at the end of the input; a line longer than kMaxLineBytes
 // is refused as an input error naming `file` and `line_number`.

@@ -98,7 +98,8 @@ Worker::Worker(Handler handler, bool group) : group_(group) {
     close(ends[0]);
     if (group) setpgid(0, 0);
     core::ForgetInheritedCleanup();
-    core::DieWithParent(parent);
+    // SIGTERM: the worker's handler then kills the external solver it may be running.
+    core::DieWithParent(parent, SIGTERM);
     Serve(ends[1], handler);
   }
   close(ends[1]);
