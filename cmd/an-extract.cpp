@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   return tool.Run(argc, argv, [&] {
+    tool.CheckPaths({{"the formula", formula_path}, {"the response", response_path}},
+                    {{"-o", output_path}});
     if (formula_path == "-" && response_path == "-") {
       throw autonav::core::UsageError("the formula and the response cannot both be stdin");
     }

@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
       ->check(autonav::app::Above(0));
 
   return tool.Run(argc, argv, [&] {
+    tool.CheckPaths({{"the formula", formula_path}}, {{"-o", output_path}});
     const double max_bytes = std::min(max_formula_mb * 1048576.0, 0x1p62);
     std::string text =
         autonav::io::ReadAll(formula_path, static_cast<size_t>(max_bytes), "--max-formula-mb");

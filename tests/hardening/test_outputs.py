@@ -53,6 +53,10 @@ def collisions():
          ["an-analyze", "door.yaml", "-o", "door.yaml"], "would overwrite the input the map"),
         ("an-render -o over a plan it draws", door,
          ["an-render", "door.yaml", "--plan", "door.pgm", "-o", "door.pgm"], "would overwrite"),
+        ("an-solve -o over its formula", None,
+         ["an-solve", "f.smt2", "-o", "f.smt2"], "would overwrite the input the formula"),
+        ("an-extract -o over the response", None,
+         ["an-extract", "f.smt2", "r.txt", "-o", "r.txt"], "would overwrite the input the response"),
         ("an-eval traj -o over the truth", None,
          ["an-eval", "traj", "est.csv", "truth.csv", "-o", "truth.csv"], "would overwrite"),
     ]
@@ -66,6 +70,9 @@ def collisions():
         if argv[0] == "an-eval":
             box.copy("eval/loc.csv", "est.csv")
             box.copy("eval/truth.csv")
+        if argv[0] in ("an-solve", "an-extract"):
+            box.copy("formulas/lra-detour.smt2", "f.smt2")
+            box.copy("responses/cvc5-lra-detour.txt", "r.txt")
         os.makedirs(box.path("sub"), exist_ok=True)
         before = {n: open(box.path(n), "rb").read() for n in os.listdir(box.cwd)
                   if os.path.isfile(box.path(n))}
