@@ -15,7 +15,7 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import Sandbox, check, expect_error, finish, inputs, run  # noqa: E402
+from common import DATA, Sandbox, check, expect_error, finish, inputs, run  # noqa: E402
 
 OBSTACLES = """# map=tiny 10 m x 10 m, two blocks
 # bounds=0,0,10,10
@@ -130,11 +130,23 @@ def wrong_models():
            r"of a double: no plan can hold it$")
     box.remove()
 
+    # nra-paper: a way-point moved into obstacle 0 leaves no separating line a, b, c (which the
+    # response does not give: they are solved for).
+    box = Sandbox("extract-inside")
+    box.copy("formulas/nra-detour.smt2", "plan.smt2")
+    box.write("response.txt", read(os.path.join(DATA, "responses", "z3-nra-detour.txt"))
+              .replace("(y_2 (/ 13.0 2.0))", "(y_2 5.0)"))
+    refuse("a way-point inside an obstacle (nra-paper)", box,
+           ["an-extract", "plan.smt2", "response.txt", "-o", "plan.csv"],
+           r"^an-extract: error: response\.txt: the model violates assertion 'free_1_0' \(line "
+           r"\d+ of the formula\) whatever the values of a_1_0, b_1_0, c_1_0 \(not in the "
+           r"response\)$")
+    box.remove()
+
     # A nonlinear model that misses its curve by 10^-7.
     box = Sandbox("extract-nonlinear")
     box.copy("formulas/nra-product.smt2", "plan.smt2")
-    box.write("response.txt", read(os.path.join(os.path.dirname(__file__), "..", "data",
-                                                "responses", "cvc5-nra-product.txt"))
+    box.write("response.txt", read(os.path.join(DATA, "responses", "cvc5-nra-product.txt"))
               .replace("(y_1 (/ 3 2))", "(y_1 1.5000001)"))
     refuse("a nonlinear model off its curve", box,
            ["an-extract", "plan.smt2", "response.txt", "-o", "plan.csv"],

@@ -214,7 +214,7 @@ TEST(ModelCheckTest, AuxiliaryConstantsAreExistential) {
   EXPECT_EQ(Refusal(nra, inside),
             "r.txt: the model violates assertion 'free_1_0' (line 106 of the formula) whatever the "
             "values of "
-            "a_1_0, b_1_0, c_1_0, which it leaves out");
+            "a_1_0, b_1_0, c_1_0 (not in the response)");
   // Booleans: p must be false, and then the other side fails.
   std::string f = Formula(0,
                           "(declare-const p Bool)\n(declare-const a Real)\n"
@@ -222,9 +222,9 @@ TEST(ModelCheckTest, AuxiliaryConstantsAreExistential) {
                           "(assert (! (and (< a x_0) (> a 0.5)) :named r))\n");
   EXPECT_EQ(Check(f, "sat\n((x_0 3) (y_0 0))").completed, 2);
   EXPECT_TRUE(Contains(Refusal(f, "sat\n((x_0 1) (y_0 0))"), "violates assertion 'b'"));
-  EXPECT_TRUE(
-      Contains(Refusal(f, "sat\n((x_0 -1) (y_0 0))"),
-               "violates assertion 'r' (line 7 of the formula) whatever the values of a, which"));
+  EXPECT_TRUE(Contains(Refusal(f, "sat\n((x_0 -1) (y_0 0))"),
+                       "violates assertion 'r' (line 7 of the formula) whatever the values of a "
+                       "(not in the response)"));
   // A value the response does give is used, not guessed.
   EXPECT_TRUE(Contains(Refusal(f, "sat\n((x_0 3) (y_0 0) (a 0))"), "violates assertion 'r'"));
 }

@@ -17,7 +17,7 @@ using io::LinearFormula;
 using io::Sexpr;
 
 // Work limits against a hostile formula: evaluation steps per byte of it (an encoder's formula
-// takes about one step per 6 bytes; nested lets and define-funs may take exponentially many),
+// takes well under one step per byte; nested lets and define-funs may take exponentially many),
 // and case-split search steps, per group of assertions sharing unknowns and in all.
 constexpr long kStepsPerByte = 16;
 constexpr long kMinSteps = 1'000'000;
@@ -272,12 +272,12 @@ void ModelChecker::Decide(ModelCheck* result) {
       io::CollectUnknowns(o.formula, &unknowns);
       std::sort(unknowns.begin(), unknowns.end());
       unknowns.erase(std::unique(unknowns.begin(), unknowns.end()), unknowns.end());
-      violation_ = "the model violates assertion " + Describe(o.index, o.label, o.line) +
-                   " whatever the values of ";
+      violation_ = "the model violates assertion " + Describe(o.index, o.label, o.line);
       for (size_t k = 0; k < unknowns.size() && k < 3; ++k) {
-        violation_ += (k ? ", " : "") + terms_.symbol_name(unknowns[k]);
+        violation_ += (k ? ", " : " whatever the values of ") + terms_.symbol_name(unknowns[k]);
       }
-      violation_ += std::string(unknowns.size() > 3 ? ", ..." : "") + ", which it leaves out";
+      if (unknowns.size() > 3) violation_ += ", ...";
+      if (!unknowns.empty()) violation_ += " (not in the response)";
     }
   }
   if (!violation_.empty()) throw core::InputError(response_name_, 0, violation_);
