@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "error_of.h"
+#include "scratch_dir.h"
 
 #include <sys/stat.h>
 
@@ -156,6 +157,8 @@ TEST(PlanCsvTest, RoundTripAndOrder) {
 namespace autonav::io {
 namespace {
 
+using autonav::testing::ScratchDir;
+
 TEST(OutputFileTest, AppearsOnlyOnCommit) {
   std::string path = ::testing::TempDir() + "/autonav_output_test.txt";
   std::remove(path.c_str());
@@ -182,14 +185,6 @@ TEST(OutputFileTest, DevicesAreWrittenInPlace) {
   EXPECT_TRUE(S_ISCHR(st.st_mode));  // not replaced by a regular file
 }
 
-// A fresh folder under the test's temporary folder, empty.
-std::string FreshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/autonav_" + name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 std::vector<std::string> Names(const std::string& dir) {
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(dir))
@@ -199,7 +194,8 @@ std::vector<std::string> Names(const std::string& dir) {
 }
 
 TEST(OutputBatchTest, EveryOutputAppearsAtTheBatchsCommit) {
-  const std::string dir = FreshDir("batch_commit");
+  const ScratchDir scratch("batch_commit");
+  const std::string& dir = scratch.path();
   OutputBatch batch;
   {
     OutputFile a(dir + "/a.txt"), b(dir + "/b.txt");
@@ -216,7 +212,8 @@ TEST(OutputBatchTest, EveryOutputAppearsAtTheBatchsCommit) {
 }
 
 TEST(OutputBatchTest, AnUncommittedBatchLeavesNothing) {
-  const std::string dir = FreshDir("batch_discard");
+  const ScratchDir scratch("batch_discard");
+  const std::string& dir = scratch.path();
   {
     OutputBatch batch;
     OutputFile a(dir + "/a.txt");
@@ -228,7 +225,8 @@ TEST(OutputBatchTest, AnUncommittedBatchLeavesNothing) {
 }
 
 TEST(OutputFileTest, ALongLegalNameStillGetsATemporary) {
-  const std::string dir = FreshDir("long_name");
+  const ScratchDir scratch("long_name");
+  const std::string& dir = scratch.path();
   const std::string name(254, 'n');
   OutputFile out(dir + "/" + name);
   out.stream() << "x";
@@ -237,7 +235,8 @@ TEST(OutputFileTest, ALongLegalNameStillGetsATemporary) {
 }
 
 TEST(CheckDistinctPathsTest, OutputsThatAreOneFileAreRefused) {
-  const std::string dir = FreshDir("distinct");
+  const ScratchDir scratch("distinct");
+  const std::string& dir = scratch.path();
   { std::ofstream(dir + "/in.csv") << "x"; }
   std::filesystem::create_directories(dir + "/sub");
   EXPECT_EQ(ErrorOf([&] {
@@ -266,7 +265,8 @@ TEST(CheckDistinctPathsTest, OutputsThatAreOneFileAreRefused) {
 }
 
 TEST(ReadAllTest, AFileBeyondTheLimitIsRefused) {
-  const std::string dir = FreshDir("read_limit");
+  const ScratchDir scratch("read_limit");
+  const std::string& dir = scratch.path();
   { std::ofstream(dir + "/big") << std::string((1 << 20) + 1, 'x'); }
   EXPECT_EQ(ErrorOf([&] { ReadAll(dir + "/big", 1 << 20); }),
             dir + "/big: larger than 1 MiB, the limit for this input");

@@ -20,6 +20,7 @@
 #include "autonav/smt/extract.h"
 #include "autonav/smt/solver.h"
 #include "error_of.h"
+#include "scratch_dir.h"
 
 namespace autonav::plan {
 namespace {
@@ -167,7 +168,8 @@ TEST(SmtPlanner, IncrementalSearchFindsTheSameMinimalMAndItsFilesReplay) {
   int steps[2];
   for (int incremental : {0, 1}) {
     o.incremental = incremental;
-    o.keep_formulas = TempDir("incremental-" + std::to_string(incremental));
+    const autonav::testing::ScratchDir kept("plan-smt-incremental-" + std::to_string(incremental));
+    o.keep_formulas = kept.path();
     SmtPlanner planner(o);
     planner.SetMap(map, 0.15, true);
     PlanResult r = planner.Solve({start, goal});
@@ -207,8 +209,8 @@ TEST(SmtPlanner, AutoStepsSurvivesAnUnknownAnswer) {
   int m = exact.report().steps;
   ASSERT_GT(m, exact.report().lower_bound);
 
-  std::string dir = TempDir("unknown");
-  std::filesystem::create_directories(dir);
+  const autonav::testing::ScratchDir scratch("plan-smt-unknown");
+  const std::string dir = scratch.path();
   std::string script = dir + "/solver.sh";
   std::ofstream(script) << "if grep -q ' in " << m - 1
                         << " moves ' \"$1\"; then echo unknown; else z3 \"$1\"; fi\n";

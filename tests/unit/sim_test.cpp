@@ -19,6 +19,7 @@
 #include "autonav/sim/sim_options.h"
 #include "autonav/sim/simulator.h"
 #include "error_of.h"
+#include "scratch_dir.h"
 
 namespace autonav::sim {
 namespace {
@@ -491,7 +492,8 @@ TEST(ParamFileTest, SetsWhatTheCommandLineDidNotGive) {
   flags.Register(&app, &o);
   const char* argv[] = {"an-sim", "--beams", "91"};
   app.parse(3, argv);
-  const std::string path = ::testing::TempDir() + "/sim_params.yaml";
+  const autonav::testing::ScratchDir scratch("sim-params");
+  const std::string path = scratch / "sim_params.yaml";
   std::ofstream(path) << "# lidar\nbeams: 45\nrange-noise: 0.05\nodom-alpha: [0.1, 0.2, 0.3, 0.4]\n"
                          "no-noise: false\n";
   ApplyParamFile(&app, path);
