@@ -248,7 +248,7 @@ std::vector<Verdict> DecideTogether(const std::vector<const LinearFormula*>& for
   }
   std::vector<Verdict> verdicts(formulas.size(), Verdict::kUndecided);
   for (const auto& [key, members] : groups) {
-    // What a search did not use goes back to the common budget.
+    // The searches of a group share its per_group steps; every group draws on in_all.
     long budget = std::min(per_group, in_all);
     auto search = [&](const std::vector<const LinearFormula*>& conjuncts, bool opaque_holds) {
       long left = budget;

@@ -37,9 +37,8 @@ struct LinearFormula {
 
 // Whether some values of the unknowns make every formula of `conjuncts` true, by case splits
 // on disjunctions with Fourier-Motzkin on the constraints chosen, using up at most `*budget`
-// steps (what is left stays in it). kOpaque
-// atoms are taken as true when `opaque_holds` and as false otherwise, so kYes without it and
-// kNo with it are definite answers about the real atoms.
+// steps (what is left stays in it). kOpaque atoms are taken as true when `opaque_holds` and as
+// false otherwise, so kYes without it and kNo with it are definite answers.
 enum class Satisfiable { kYes, kNo, kBudget };
 Satisfiable CheckSatisfiable(const std::vector<const LinearFormula*>& conjuncts, bool opaque_holds,
                              long* budget);
