@@ -138,6 +138,8 @@ OPTIONS = [
      E + ".*bogus"),
     ("an-bench", "option", "jobs --random -1", "jobs --map {map} --random -1 -o out.txt", 2,
      E + "--random"),
+    ("an-bench", "option", "jobs --random 1e9", "jobs --map {map} --random 1000000000 -o out.txt",
+     2, E + r"--random: must be a number in \[0, 100000\]"),
     ("an-bench", "option", "jobs --repeat 0", "jobs --scen {scen} --repeat 0 -o out.txt", 2,
      E + "--repeat"),
     ("an-bench", "option", "run --inflate -1", "run --map {map} --query 0 --start 0.5,0.5 "

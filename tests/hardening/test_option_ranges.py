@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """Every numeric option of every tool, at the extremes: 1e300, -1e300, 1e-300, 1e19, inf, nan,
-2.2e8 and 1e-9 (the last two inside the common range, so that the options' own checks are tried).
+2.2e8, 1e-9 and 1000000000 (inside the common range, so that the options' own checks and the
+counts are tried).
 
 A value the tool cannot honour must be refused before any work (exit 2, one error line naming
 the option), and a value it accepts must give a sound run: it ends within the time limit, does
@@ -22,7 +23,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(
 import common  # noqa: E402
 import fixtures  # noqa: E402
 
-VALUES = ["1e300", "-1e300", "1e-300", "1e19", "inf", "nan", "2.2e8", "1e-9"]
+VALUES = ["1e300", "-1e300", "1e-300", "1e19", "inf", "nan", "2.2e8", "1e-9", "1000000000"]
 TIME_LIMIT = 20  # s; a good run of these base commands takes well under 2 s
 
 # A good command per tool and subcommand (inputs under in/, as the bad-input matrix has them).

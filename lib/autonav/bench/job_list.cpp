@@ -60,8 +60,9 @@ void JobsOptions::Register(CLI::App* app) {
   app->add_option("--scen", scens, "MovingAI scenario (repeatable; its map is found beside it)");
   app->add_option("--pairs", pairs, "Pairs file: name map start goal steps max_step inflate");
   app->add_option("--map", maps, "Map of the --random queries (repeatable)");
+  // Counts are bounded: --random 1e9 drew queries until the memory ran out.
   app->add_option("--random", random, "Random connected queries per --map")
-      ->check(autonav::app::AtLeast(0));
+      ->check(autonav::app::Within(0, 100000));
   app->add_option("--seed", seed, "Seed of the --random queries")->capture_default_str();
   app->add_option("--inflate", inflate, "Robot radius of the --random queries, m")
       ->capture_default_str()
@@ -82,7 +83,7 @@ void JobsOptions::Register(CLI::App* app) {
   app->add_option("--param", params, "ALGO:KEY=VALUE, a planner parameter (repeatable)");
   app->add_option("--repeat", repeat, "Jobs per (query, planner), for timing")
       ->capture_default_str()
-      ->check(autonav::app::AtLeast(1));
+      ->check(autonav::app::Within(1, 10000));
   app->add_flag("--no-time", no_time, "Jobs leave time and memory empty (deterministic rows)");
   app->add_flag("--absolute", absolute, "Write absolute map paths");
   app->add_option("--exe", exe, "Command that starts each job line")->capture_default_str();
