@@ -242,15 +242,21 @@ TEST(ModelCheckTest, TheTermLanguage) {
                           "(assert (=> p p big))\n");
   EXPECT_EQ(Check(f, "sat\n((x_0 5.5) (y_0 2.5) (n 3) (p false))").held, 5);
   // get-value may ask for a defined constant: its value must be the definition's.
-  std::string g = f.substr(0, f.rfind("(check-sat)")) + "(get-value (big))\n";
+  std::string g = f.substr(0, f.rfind("(check-sat)")) + "(check-sat)\n(get-value (big))\n";
   EXPECT_EQ(Check(g, "sat\n((x_0 5.5) (y_0 2.5) (n 3) (p false) (big true))").held, 5);
   EXPECT_EQ(Refusal(g, "sat\n((x_0 5.5) (y_0 2.5) (n 3) (p false)\n (big false))"),
             "r.txt:3: 'big' = false is not what the formula defines it to be");
   EXPECT_EQ(Refusal(g, "sat\n((x_0 5.5) (y_0 2.5) (n 3) (p false))"),
-            "r.txt: no value for 'big', which the get-value on line 13 of the formula asks for");
+            "r.txt: no value for 'big', which the get-value on line 14 of the formula asks for");
   // The second assertion, unnamed: its number and line.
   EXPECT_EQ(Refusal(f, "sat\n((x_0 5.5) (y_0 2.5) (n 4) (p false))"),
             "r.txt: the model violates assertion 2 (line 9 of the formula) with x_0 = 5.5, n = 4");
+}
+
+TEST(ModelCheckTest, AFormulaWithoutCheckSatIsRefused) {
+  const std::string f = Formula(0, "");
+  EXPECT_EQ(Refusal(f.substr(0, f.rfind("(check-sat)")), "sat\n((x_0 0) (y_0 0))"),
+            "f.smt2: the formula has no (check-sat): no response can answer it");
 }
 
 TEST(ModelCheckTest, WhatCannotBeDecidedExactlyIsSaid) {

@@ -85,6 +85,9 @@ ModelCheck ModelChecker::Run(const std::string& text) {
   io::SexprReader reader(text, formula_, false);
   Sexpr c;
   while (reader.Next(&c)) Command(c);
+  // A formula that asks nothing (cut before its check-sat, or another file) has no model to
+  // give: a response to it answers something else.
+  if (!checked_) Fail(0, "the formula has no (check-sat): no response can answer it");
   CheckValues();
   ModelCheck result;
   Decide(&result);
