@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
       "  an-sim explore maps/environment-1.yaml --start 1,1,0 --policy random-walk -o rw.clf\n"
       "  an-plan maps/environment-1.yaml --start 1,1 --goal 9,9 --inflate 0.3 -o - |\n"
       "    an-sim follow maps/environment-1.yaml - -o drive.clf --truth truth.csv\n"
-      "  an-sim corrupt ../shared/data/carmen/intel-corrected.log.gz -o noisy.clf --truth t.csv\n"
+      "  an-sim corrupt $AUTONAV_DATA/carmen/intel-corrected.log.gz -o noisy.clf --truth t.csv\n"
       "  an-slam intel-corrected.log.gz --poses intel-truth.csv -o world.yaml &&\n"
       "    an-sim corrupt intel-corrected.log.gz --world world.yaml -o replay.clf --truth t.csv\n",
       "follow stopped short of the goal: a collision ahead, a stall or the time limit (the\n"

@@ -11,7 +11,7 @@ namespace autonav::sim {
 // Wheel odometry error: the odometry motion model of Thrun, Burgard and Fox, Probabilistic
 // Robotics, Table 5.6, in variance form, applied to motion substeps of at most `step_trans`
 // metres and `step_rot` radians (its noise depends on the step, so the step is fixed), plus
-// optional systematic errors. The defaults are those of the noisy Radish logs in ../shared/data.
+// optional systematic errors. The defaults are those of the noisy Radish logs (`*-noisy-*.clf`).
 struct OdometryNoise {
   double alpha1 = 0.05;     // rotation variance per squared rotation
   double alpha2 = 0.01;     // rotation variance per squared translation
