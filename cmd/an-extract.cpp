@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // an-extract: turns a solver's response to an autonav formula into a plan CSV.
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
+#include "autonav/app/checks.h"
 #include "autonav/app/tool.h"
 #include "autonav/io/files.h"
 #include "autonav/io/formula_header.h"
@@ -35,6 +37,11 @@ int main(int argc, char** argv) {
   std::string formula_path, response_path, output_path = "-";
   app.add_option("formula", formula_path, "The formula the solver answered")->required();
   app.add_option("response", response_path, "The solver's output; - for stdin")->required();
+  double max_input_mb = 256;
+  app.add_option("--max-input-mb", max_input_mb,
+                 "Refuse a formula or a response larger than this many MiB")
+      ->capture_default_str()
+      ->check(autonav::app::Above(0));
   app.add_option("-o,--output", output_path, "Plan CSV (i,x,y); - for stdout")
       ->capture_default_str();
 
@@ -44,23 +51,21 @@ int main(int argc, char** argv) {
     if (formula_path == "-" && response_path == "-") {
       throw autonav::core::UsageError("the formula and the response cannot both be stdin");
     }
-    // Read once (stdin cannot be read twice): the header first, then the model check reads
-    // the whole text. The string moves between the streams instead of being copied.
-    autonav::io::InputFile formula(formula_path);
-    std::ostringstream buffer;
-    buffer << formula.stream().rdbuf();
-    if (formula.stream().bad()) throw autonav::core::IoError(formula.name(), "read failed");
-    std::istringstream header_in(std::move(buffer).str());
-    autonav::io::FormulaHeader header = autonav::io::ReadFormulaHeader(header_in, formula.name());
+    // Read once each (stdin cannot be read twice), and no further than the limit: /dev/zero as
+    // either file was read until the memory ran out. The string moves between the streams.
+    const auto max_bytes = static_cast<size_t>(std::min(max_input_mb * 1048576.0, 0x1p62));
+    const std::string formula_name = formula_path == "-" ? "<stdin>" : formula_path;
+    const std::string response_name = response_path == "-" ? "<stdin>" : response_path;
+    std::istringstream header_in(autonav::io::ReadAll(formula_path, max_bytes, "--max-input-mb"));
+    autonav::io::FormulaHeader header = autonav::io::ReadFormulaHeader(header_in, formula_name);
     const std::string formula_text = std::move(header_in).str();
-    autonav::io::InputFile response_file(response_path);
-    autonav::io::SmtResponse response =
-        autonav::io::ReadSmtResponse(response_file.stream(), response_file.name());
-    smt::ExtractResult result = smt::ExtractCheckedPlan(formula_text, formula.name(), header,
-                                                        response, response_file.name());
+    autonav::io::SmtResponse response = autonav::io::ParseSmtResponse(
+        autonav::io::ReadAll(response_path, max_bytes, "--max-input-mb"), response_name);
+    smt::ExtractResult result =
+        smt::ExtractCheckedPlan(formula_text, formula_name, header, response, response_name);
     const smt::ModelCheck& check = result.check;
     if (!check.undecided.empty()) {
-      tool.Warn(response_file.name() + ": " + std::to_string(check.undecided.size()) + " of " +
+      tool.Warn(response_name + ": " + std::to_string(check.undecided.size()) + " of " +
                 std::to_string(check.assertions) +
                 " assertions not decided exactly, taken on the solver's word (first: " +
                 check.undecided.front() + ")");
@@ -83,7 +88,7 @@ int main(int argc, char** argv) {
     stats.Set("assertions_undecided", static_cast<long long>(check.undecided.size()));
     tool.WriteStats(stats);
     if (result.status == smt::ExtractStatus::kUnknown) {
-      throw autonav::core::SolverError(response_file.name() +
+      throw autonav::core::SolverError(response_name +
                                        ": the solver answered unknown: there is no plan");
     }
     if (result.status == smt::ExtractStatus::kUnsat) {

@@ -59,6 +59,12 @@ def huge_line():
     r = run(box, ["an-slam", "/dev/zero", "-o", "m.yaml"], timeout=60)
     expect_error("an-slam /dev/zero", r, 2, r"/dev/zero:1: line longer than 16 MiB",
                  keep=inputs(box))
+    box.copy("formulas/lra-detour.smt2", "f.smt2")
+    for argv in (["f.smt2", "/dev/zero"], ["/dev/zero", "f.smt2"]):
+        r = run(box, ["an-extract"] + argv + ["-o", "p.csv", "--max-input-mb", "16"], timeout=60)
+        expect_error("an-extract " + " ".join(argv), r, 2,
+                     r"/dev/zero: larger than 16 MiB, the limit for this input \(--max-input-mb\)",
+                     keep=inputs(box))
     box.remove()
 
 

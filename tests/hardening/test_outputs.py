@@ -97,6 +97,8 @@ def failed_secondary_output():
         ("an-plan --stats /dev/full", door,
          ["an-plan", "door.yaml", "--start", "0.5,0.5", "--goal", "1.5,1.5", "-o", "p.csv",
           "--stats", "/dev/full"]),
+        ("an-solve --stats /dev/full", None,
+         ["an-solve", "f.smt2", "-o", "r.txt", "--stats", "/dev/full"]),
         ("an-eval --transform-out /dev/full", None,
          ["an-eval", "traj", "est.csv", "truth.csv", "-o", "o.csv", "--transform-out",
           "/dev/full"]),
@@ -108,6 +110,8 @@ def failed_secondary_output():
         if argv[0] == "an-eval":
             box.copy("eval/loc.csv", "est.csv")
             box.copy("eval/truth.csv")
+        if argv[0] == "an-solve":
+            box.copy("formulas/lra-detour.smt2", "f.smt2")
         r = run(box, argv + ["-q"])  # quiet: the summary lines would come before the error
         expect_error(name, r, 2, r"/dev/full: (write failed|cannot write)", keep=inputs(box))
         box.remove()
@@ -136,6 +140,15 @@ def interrupted():
     problems = [] if r.code == 143 else ["exit %d, expected 143: %s" % (r.code, r.err[-300:])]
     problems += common.leftovers(r, keep=inputs(box))
     check("an-localize --particles-out interrupted by SIGTERM", not problems, "; ".join(problems))
+    box.remove()
+    box = Sandbox("interrupt")
+    door(box)
+    r = common.interrupt(box, ["an-sim", "explore", "door.yaml", "--start", "0.5,0.5,0",
+                               "--policy", "random-walk", "--duration", "50000", "--dt", "0.001", "-o", "run.clf",
+                               "--truth", "t.csv", "--stats", "s.json"], after=1.0)
+    problems = [] if r.code == 143 else ["exit %d, expected 143: %s" % (r.code, r.err[-300:])]
+    problems += common.leftovers(r, keep=inputs(box))
+    check("an-sim -o interrupted by SIGTERM", not problems, "; ".join(problems))
     box.remove()
 
 
