@@ -16,15 +16,18 @@ using namespace autonav;
 
 namespace {
 
-// A temporary file for this process, removed at exit.
+// A temporary file for this process, removed at exit. The name lives in a plain array: a static
+// std::string was destroyed before the atexit handler that removes the file ran (handlers and
+// destructors run in reverse order of registration), so the file stayed in /tmp.
+char g_temp_name[] = "/tmp/autonav-fuzz-XXXXXX";
+
 const std::string& TempPath() {
   static const std::string path = [] {
-    char name[] = "/tmp/autonav-fuzz-XXXXXX";
-    int fd = mkstemp(name);
+    int fd = mkstemp(g_temp_name);
     if (fd < 0) fuzz::Finding("cannot create a temporary file");
     close(fd);
-    std::atexit([] { std::remove(TempPath().c_str()); });
-    return std::string(name);
+    std::atexit([] { std::remove(g_temp_name); });
+    return std::string(g_temp_name);
   }();
   return path;
 }
