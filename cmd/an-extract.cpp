@@ -53,9 +53,9 @@ int main(int argc, char** argv) {
     }
     // Read once each (stdin cannot be read twice), and no further than the limit: /dev/zero as
     // either file was read until the memory ran out. The string moves between the streams.
-    const auto max_bytes = static_cast<size_t>(std::min(max_input_mb * 1048576.0, 0x1p62));
-    const std::string formula_name = formula_path == "-" ? "<stdin>" : formula_path;
-    const std::string response_name = response_path == "-" ? "<stdin>" : response_path;
+    const size_t max_bytes = autonav::io::MebibytesToBytes(max_input_mb);
+    const std::string formula_name = autonav::io::InputName(formula_path);
+    const std::string response_name = autonav::io::InputName(response_path);
     std::istringstream header_in(autonav::io::ReadAll(formula_path, max_bytes, "--max-input-mb"));
     autonav::io::FormulaHeader header = autonav::io::ReadFormulaHeader(header_in, formula_name);
     const std::string formula_text = std::move(header_in).str();

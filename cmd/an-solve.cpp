@@ -80,10 +80,9 @@ int main(int argc, char** argv) {
 
   return tool.Run(argc, argv, [&] {
     tool.CheckPaths({{"the formula", formula_path}}, {{"-o", output_path}});
-    const double max_bytes = std::min(max_formula_mb * 1048576.0, 0x1p62);
-    std::string text =
-        autonav::io::ReadAll(formula_path, static_cast<size_t>(max_bytes), "--max-formula-mb");
-    std::string name = formula_path == "-" ? "<stdin>" : formula_path;
+    std::string text = autonav::io::ReadAll(
+        formula_path, autonav::io::MebibytesToBytes(max_formula_mb), "--max-formula-mb");
+    const std::string name = autonav::io::InputName(formula_path);
     if (!smt::HasCheckSat(text)) {
       throw autonav::core::InputError(name, 0,
                                       "no (check-sat) command: nothing for a solver to "

@@ -264,8 +264,7 @@ void CarmenLogReader::ParseLaser1(const Fields& f, bool robot, core::LaserScan* 
   s->t = f.Number(robot ? k + 11 : k);
 }
 
-CarmenLogInput::CarmenLogInput(const std::string& path)
-    : name_(path == "-" ? "<stdin>" : path), stream_(nullptr) {
+CarmenLogInput::CarmenLogInput(const std::string& path) : name_(InputName(path)), stream_(nullptr) {
   gzFile file = nullptr;
   if (path == "-") {
     int fd = dup(STDIN_FILENO);

@@ -45,7 +45,7 @@ std::string TempTemplate(const std::string& path) {
 
 }  // namespace
 
-InputFile::InputFile(const std::string& path) : name_(path == "-" ? "<stdin>" : path) {
+InputFile::InputFile(const std::string& path) : name_(InputName(path)) {
   if (path == "-") {
     stream_ = &std::cin;
     return;

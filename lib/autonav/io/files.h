@@ -9,6 +9,14 @@
 
 namespace autonav::io {
 
+// How messages name an input: its path, or "<stdin>" for "-".
+inline std::string InputName(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+
+// A size limit given in MiB (an option such as --max-formula-mb) in bytes, saturated.
+inline size_t MebibytesToBytes(double mib) {
+  return static_cast<size_t>(mib >= 0x1p42 ? 0x1p62 : mib * 1048576.0);
+}
+
 // An input named by path, or "-" for stdin. Throws core::IoError when it cannot be opened.
 class InputFile {
  public:

@@ -19,6 +19,7 @@
 
 #include "autonav/core/cleanup.h"
 #include "autonav/core/error.h"
+#include "autonav/io/files.h"
 
 namespace autonav::smt {
 namespace {
@@ -282,7 +283,7 @@ SolveResult SolvePortfolio(const std::vector<std::string>& solvers, double timeo
   bool external = false;
   for (const std::string& s : solvers) {  // a bad member fails before anything runs
     if (s == "z3") {
-      CheckBuiltinFormula(text, path == "-" ? "<stdin>" : path);
+      CheckBuiltinFormula(text, io::InputName(path));
     } else {
       SplitCommand(s);
       external = true;

@@ -35,6 +35,7 @@
 #include <utility>
 #include <vector>
 
+#include "autonav/io/files.h"
 #include "autonav/smt/objective.h"
 #include "autonav/smt/portfolio.h"
 #include "autonav/smt/solver.h"
@@ -271,7 +272,7 @@ class BuiltinZ3 : public Solver {
   std::string name() const override { return "z3"; }
 
   SolverRun Run(const std::string& path, const std::string& text, double timeout) override {
-    CheckBuiltinFormula(text, path == "-" ? "<stdin>" : path);
+    CheckBuiltinFormula(text, io::InputName(path));
     const Clock::time_point start = Clock::now();
     // A fresh child per run, so no state leaks from one formula to the next.
     Worker worker([&text](const std::string&) { return EvaluateFormula(text); }, false);
