@@ -113,13 +113,14 @@ def run(box, argv, stdin=None, env=None, timeout=120):
                   time.monotonic() - t0, box.cwd, box.tmpdir, tag)
 
 
-def interrupt(box, argv, after, sig=signal.SIGTERM, stdin=None, timeout=30):
-    """Starts argv, sends `sig` to its PID `after` s after an output's temporary (NAME.tmp.*)
-    appears in the working folder (or after `after` s when none appears within 10 s: on a loaded
-    machine a fixed delay could land before the run had begun), and waits for it to end."""
+def interrupt(box, argv, after, sig=signal.SIGTERM, stdin=None, timeout=30, temporaries=False):
+    """Starts argv, sends `sig` to its PID after `after` s, and waits for it to end. With
+    `temporaries`, the delay counts from when an output's temporary (NAME.tmp.*) appears in the
+    working folder (10 s at most): on a loaded machine a bare delay could land before the run had
+    made any."""
     t0 = time.monotonic()
     p, tag = start(box, argv, stdin)
-    deadline = time.monotonic() + 10
+    deadline = time.monotonic() + (10 if temporaries else 0)
     while time.monotonic() < deadline and p.poll() is None and \
             not any(".tmp." in n for n in os.listdir(box.cwd)):
         time.sleep(0.02)

@@ -124,7 +124,7 @@ def interrupted():
         box = Sandbox("interrupt")
         box.copy(long_log, "log.gz")
         r = common.interrupt(box, ["an-slam", "log.gz", "-o", "m.yaml", "--trajectory", "t.csv",
-                                   "--stats", "s.json"], after=1.0, sig=sig)
+                                   "--stats", "s.json"], after=1.0, sig=sig, temporaries=True)
         problems = [] if r.code == code else ["exit %d, expected %d" % (r.code, code)]
         problems += common.leftovers(r, keep=inputs(box))
         check("an-slam interrupted by %s" % signal.Signals(sig).name, not problems,
@@ -136,7 +136,8 @@ def interrupted():
     # A slow localisation: many particles, every cloud written.
     r = common.interrupt(box, ["an-localize", "room.yaml", "room.clf", "--global", "--max-particles",
                                "300000", "--min-particles", "300000", "-o", "o.csv", "--particles-out", "p.csv",
-                               "--particles-every", "1", "--stats", "s.json"], after=1.0)
+                               "--particles-every", "1", "--stats", "s.json"], after=1.0,
+                         temporaries=True)
     problems = [] if r.code == 143 else ["exit %d, expected 143: %s" % (r.code, r.err[-300:])]
     problems += common.leftovers(r, keep=inputs(box))
     check("an-localize --particles-out interrupted by SIGTERM", not problems, "; ".join(problems))
@@ -145,7 +146,8 @@ def interrupted():
     door(box)
     r = common.interrupt(box, ["an-sim", "explore", "door.yaml", "--start", "0.5,0.5,0",
                                "--policy", "random-walk", "--duration", "50000", "--dt", "0.001", "-o", "run.clf",
-                               "--truth", "t.csv", "--stats", "s.json"], after=1.0)
+                               "--truth", "t.csv", "--stats", "s.json"], after=1.0,
+                         temporaries=True)
     problems = [] if r.code == 143 else ["exit %d, expected 143: %s" % (r.code, r.err[-300:])]
     problems += common.leftovers(r, keep=inputs(box))
     check("an-sim -o interrupted by SIGTERM", not problems, "; ".join(problems))
