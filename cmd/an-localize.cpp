@@ -52,6 +52,35 @@ io::ParticleCloud ToCloud(double t, const std::vector<loc::Particle>& particles)
   return c;
 }
 
+// The closing line: whether to trust the last pose.
+std::string Verdict(const loc::LocalizeResult& r, const autonav::core::TimedPose& last,
+                    const autonav::core::PoseBelief& b) {
+  using Status = autonav::core::PoseBelief::Status;
+  const std::string pose =
+      FormatFixed(last.x, 3) + "," + FormatFixed(last.y, 3) + "," + FormatFixed(last.theta, 3);
+  const std::string weight = FormatFixed(100 * b.best_weight, 1) + "% of the weight";
+  switch (b.status) {
+    case Status::kConverged:
+      return "converged: " + pose + " (since scan " + std::to_string(r.converged_from) +
+             " of those used; the best hypothesis holds " + weight + ")";
+    case Status::kAmbiguous: {
+      std::string why;
+      if (r.last_alias && r.last_alias->alias) {
+        const autonav::core::Pose2& a = *r.last_alias->alias;
+        why = "; the recent scans fit " + FormatFixed(a.x, 2) + "," + FormatFixed(a.y, 2) +
+              " about as well (" + FormatFixed(100 * r.last_alias->alias_fit, 0) + "% vs " +
+              FormatFixed(100 * r.last_alias->estimate_fit, 0) + "%)";
+      }
+      return "ambiguous: " + std::to_string(b.hypotheses) + " hypotheses, the best (" + pose +
+             ") holds " + weight + why + "; do not act on this pose yet";
+    }
+    case Status::kLost:
+      return "lost: the scans do not fit the map at the best hypothesis (" + pose +
+             "); do not act on this pose";
+  }
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -146,6 +175,22 @@ int main(int argc, char** argv) {
     stats.Set("injected", r.injected);
     stats.Set("mean_particles", r.MeanParticles());
     stats.Set("first_fit", r.first_fit);
+    const autonav::core::PoseBelief& belief = r.trajectory.beliefs.back();
+    stats.Set("status", std::string(autonav::core::StatusName(belief.status)));
+    stats.Set("hypotheses", belief.hypotheses);
+    stats.Set("best_weight", belief.best_weight);
+    stats.Set("converged_from", r.converged_from);
+    stats.Set("lost_scans", r.lost_scans);
+    stats.Set("alias_searches", r.alias_searches);
+    stats.Set("aliases", r.aliases);
+    if (r.last_alias) {
+      stats.Set("last_alias_estimate_fit", r.last_alias->estimate_fit);
+      stats.Set("last_alias_fit", r.last_alias->alias_fit);
+      if (r.last_alias->alias) {
+        stats.Set("last_alias_x", r.last_alias->alias->x);
+        stats.Set("last_alias_y", r.last_alias->alias->y);
+      }
+    }
     stats.Set("wall_s", wall.count());
     stats.Set("loop_s", r.loop_seconds);
     stats.Set("updates_per_s", r.loop_seconds > 0 ? r.updates / r.loop_seconds : 0.0);
@@ -153,9 +198,8 @@ int main(int argc, char** argv) {
     tool.WriteStats(stats);
     const autonav::core::TimedPose& last = r.trajectory.poses.back();
     tool.Info(std::to_string(r.scans) + " scans, " + std::to_string(r.updates) + " updates, " +
-              FormatFixed(r.MeanParticles(), 0) + " particles on average; last pose " +
-              FormatFixed(last.x, 3) + "," + FormatFixed(last.y, 3) + "," +
-              FormatFixed(last.theta, 3) + " -> " + output);
+              FormatFixed(r.MeanParticles(), 0) + " particles on average -> " + output);
+    tool.Info(Verdict(r, last, belief));
     return ExitCode::kSuccess;
   });
 }

@@ -239,7 +239,8 @@ def building(rng, c, cells):
 
 def pillar(rng, c, cells, halls, x_rows, rooms, res):
     """One pillar in a corridor, clear of the doorways and the corridor's ends: round on the
-    centre line of a corridor 1.9 m or wider, else a 0.3 m square column against a wall."""
+    centre line of a corridor 1.9 m or wider, else a 0.3 m square column against a wall; None
+    when 1000 draws found no place clear of the doorways."""
     h = rng.randrange(len(halls))
     y0, y1 = halls[h]
     doors = [room.place((c["door"][0], -c["wall"], c["door"][1], 0)) for room in rooms]
@@ -260,7 +261,7 @@ def pillar(rng, c, cells, halls, x_rows, rooms, res):
                max(p[2] for p in rects), max(p[3] for p in rects))
         if all(dr[2] + cells(0.5) <= box[0] or box[2] + cells(0.5) <= dr[0] for dr in doors):
             return rects, dict(shape=shape, corridor=h, box=box)
-    sys.exit("make_office: no place for the pillar")
+    return None  # no place clear of the doorways: the building goes without one
 
 
 # ---------------------------------------------------------------------------------- checks
@@ -444,8 +445,10 @@ def main():
                 symmetry=c["symmetry"], features=c["features"], pillar=col[1] if col else None,
                 centre=centre, measured_symmetry=sym, start=list(start), goal=list(goal),
                 goal_path_m=round(path, 3))
-    if (c["symmetry"] == "point") != sym["point"]:
+    if c["symmetry"] == "point" and not sym["point"]:
         sys.exit(f"make_office: internal error: symmetry {c['symmetry']} but measured {sym}")
+    if sym["point"]:
+        desc["symmetry"] = "point"  # no breaking feature found a place: it stays symmetric
     g.write(a.output, res)
     if a.query:
         with open(a.query, "w") as f:

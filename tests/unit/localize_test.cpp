@@ -413,6 +413,99 @@ TEST(LocalizerTest, RecoversFromAKidnapping) {
   EXPECT_LT(*std::max_element(error.end() - 10, error.end()), 0.3);
 }
 
+// ------------------------------------------------------------------------------ verdicts
+
+using Status = core::PoseBelief::Status;
+
+// Two copies of the room side by side (the second `shift` cells to the right), with, when
+// `mark` is set, a pillar in the second copy that the robot in the first cannot see.
+grid::Map TwoRooms(const grid::Map& room, bool mark) {
+  grid::Map map(2 * room.width(), room.height(), room.resolution(), room.origin(),
+                grid::Cell::kOccupied);
+  for (int copy = 0; copy < 2; ++copy) {
+    for (int j = 0; j < room.height(); ++j) {
+      for (int i = 0; i < room.width(); ++i) map.set(copy * room.width() + i, j, room.at(i, j));
+    }
+  }
+  if (mark) {
+    for (int j = 10; j < 16; ++j) {
+      for (int i = 10; i < 16; ++i) map.set(room.width() + i, j, grid::Cell::kOccupied);
+    }
+  }
+  return map;
+}
+
+LocalizeResult GlobalOn(const grid::Map& map) {
+  LocalizeOptions o;
+  o.start.global = true;
+  o.filter.max_particles = 20000;
+  io::CarmenLogInput in(kData + "room.clf");
+  io::CarmenLogReader reader(in.stream(), in.name());
+  return Localize(o, map, "two-rooms", reader);
+}
+
+TEST(VerdictTest, GlobalLocalizationSaysConvergedOnlyWhereItIsRight) {
+  const core::Trajectory truth = io::ReadTrajectoryFile(kData + "room-truth.csv");
+  const LocalizeResult r = GlobalOn(io::ReadMap(kData + "room.yaml"));
+  ASSERT_EQ(r.trajectory.beliefs.size(), truth.poses.size());
+  EXPECT_EQ(r.trajectory.beliefs.back().status, Status::kConverged);
+  EXPECT_GE(r.converged_from, 0);
+  EXPECT_LT(r.converged_from, 30);
+  for (size_t k = 0; k < truth.poses.size(); ++k) {
+    if (r.trajectory.beliefs[k].status != Status::kConverged) continue;
+    EXPECT_LT(Distance(r.trajectory.poses[k], truth.poses[k]), 0.3) << "scan " << k;
+    EXPECT_GE(r.trajectory.beliefs[k].best_weight, 0.95) << "scan " << k;
+  }
+}
+
+TEST(VerdictTest, TwoIdenticalRoomsStayAmbiguous) {
+  // The robot never leaves the first room, and the second looks the same from inside: no
+  // evidence can tell them apart, so the filter must never say converged.
+  const LocalizeResult r = GlobalOn(TwoRooms(io::ReadMap(kData + "room.yaml"), false));
+  for (size_t k = 0; k < r.trajectory.beliefs.size(); ++k) {
+    EXPECT_NE(r.trajectory.beliefs[k].status, Status::kConverged) << "scan " << k;
+  }
+  const core::PoseBelief& last = r.trajectory.beliefs.back();
+  EXPECT_EQ(last.status, Status::kAmbiguous);
+  EXPECT_GE(last.hypotheses, 2);
+  EXPECT_LT(last.best_weight, LocalizeOptions().verdict.converged_weight);
+}
+
+TEST(VerdictTest, APillarInTheOtherRoomSettlesIt) {
+  // The same two rooms, but the second has a pillar the robot would see: only the first fits.
+  const core::Trajectory truth = io::ReadTrajectoryFile(kData + "room-truth.csv");
+  const LocalizeResult r = GlobalOn(TwoRooms(io::ReadMap(kData + "room.yaml"), true));
+  EXPECT_EQ(r.trajectory.beliefs.back().status, Status::kConverged);
+  for (size_t k = 0; k < truth.poses.size(); ++k) {
+    if (r.trajectory.beliefs[k].status != Status::kConverged) continue;
+    EXPECT_LT(Distance(r.trajectory.poses[k], truth.poses[k]), 0.3) << "scan " << k;
+  }
+}
+
+TEST(VerdictTest, AKidnappingIsNoticedAndRecovered) {
+  const grid::Map map = io::ReadMap(kData + "room.yaml");
+  const core::Trajectory truth = io::ReadTrajectoryFile(kData + "room-truth.csv");
+  const std::vector<core::LaserScan> scans = ReadScans(kData + "room.clf");
+  constexpr size_t kCut = 40, kResume = 80;
+  const std::vector<core::LaserScan> spliced = Splice(scans, kCut, kResume);
+  Localizer localizer(TrackingOptions(), map, "room.yaml");
+  std::vector<ScanResult> results;
+  for (const core::LaserScan& scan : spliced) results.push_back(localizer.Process(scan));
+  EXPECT_EQ(results[kCut - 1].belief.status, Status::kConverged);
+  // Noticed: within 10 scans of the teleport the filter no longer says converged.
+  size_t noticed = kCut;
+  while (noticed < results.size() && results[noticed].belief.status == Status::kConverged) {
+    ++noticed;
+  }
+  EXPECT_LT(noticed, kCut + 10);
+  // Recovered, and every converged row from then on is right.
+  EXPECT_EQ(results.back().belief.status, Status::kConverged);
+  for (size_t k = noticed; k < results.size(); ++k) {
+    if (results[k].belief.status != Status::kConverged) continue;
+    EXPECT_LT(Distance(results[k].pose, truth.poses[k - kCut + kResume]), 0.3) << "scan " << k;
+  }
+}
+
 TEST(LocalizerTest, SkipStartsLater) {
   const grid::Map map = io::ReadMap(kData + "room.yaml");
   const core::Trajectory truth = io::ReadTrajectoryFile(kData + "room-truth.csv");

@@ -50,5 +50,36 @@ TEST(TrajectoryCsvTest, ErrorsNameFileAndLine) {
   EXPECT_EQ(b.poses[1].x, 2);
 }
 
+TEST(TrajectoryCsvTest, BeliefColumnsRoundTrip) {
+  core::Trajectory t;
+  t.poses = {{0, 1, 2, 0}, {0.5, 1, 2, 0}};
+  using Status = core::PoseBelief::Status;
+  t.beliefs = {{Status::kAmbiguous, 3, 0.41234}, {Status::kConverged, 1, 1}};
+  std::stringstream s;
+  WriteTrajectory(s, t);
+  EXPECT_EQ(s.str(),
+            "t,x,y,theta,status,hypotheses,best_weight\n0,1,2,0,ambiguous,3,0.4123\n"
+            "0.5,1,2,0,converged,1,1\n");
+  const core::Trajectory back = ReadTrajectory(s, "t.csv");
+  ASSERT_EQ(back.beliefs.size(), 2u);
+  EXPECT_EQ(back.beliefs[0].status, Status::kAmbiguous);
+  EXPECT_EQ(back.beliefs[0].hypotheses, 3);
+  EXPECT_DOUBLE_EQ(back.beliefs[0].best_weight, 0.4123);
+  EXPECT_EQ(back.beliefs[1].status, Status::kConverged);
+}
+
+TEST(TrajectoryCsvTest, ABadStatusNamesTheLine) {
+  std::istringstream bad("t,x,y,theta,status,hypotheses,best_weight\n0,0,0,0,lost,1,1\n"
+                         "1,0,0,0,sure,1,1\n");
+  try {
+    ReadTrajectory(bad, "p.csv");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "p.csv:3: status \"sure\" is none of converged, ambiguous, lost");
+  }
+  std::istringstream weight("t,x,y,theta,status,hypotheses,best_weight\n0,0,0,0,lost,1,1.5\n");
+  EXPECT_THROW(ReadTrajectory(weight, "w.csv"), core::InputError);
+}
+
 }  // namespace
 }  // namespace autonav::io

@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: MIT
-autonav_module(core SOURCES geometry.cpp format.cpp time_match.cpp parallel.cpp cleanup.cpp DEPS Threads::Threads)
+autonav_module(core SOURCES geometry.cpp format.cpp time_match.cpp parallel.cpp cleanup.cpp trajectory.cpp DEPS Threads::Threads)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <string_view>
 #include <vector>
 
 namespace autonav::core {
@@ -22,10 +23,29 @@ struct PoseCovariance {
   double tt = 0;
 };
 
-// A trajectory in time order; `covariances` is empty or holds one entry per pose.
+// What a localizer knew when it gave a pose: whether it trusts it, and how many places it
+// still considers.
+struct PoseBelief {
+  enum class Status {
+    kConverged,  // one hypothesis holds nearly all the weight, and its scans fit the map
+    kAmbiguous,  // several places remain possible (or one has not held long enough)
+    kLost,       // the best hypothesis' scans do not fit the map
+  };
+  Status status = Status::kAmbiguous;
+  int hypotheses = 0;      // particle clusters that hold at least 1% of the weight
+  double best_weight = 0;  // the share of the weight of the best one
+};
+
+// "converged", "ambiguous", "lost".
+std::string_view StatusName(PoseBelief::Status status);
+// The status named `name`, or nullopt.
+std::optional<PoseBelief::Status> ParseStatus(std::string_view name);
+
+// A trajectory in time order; `covariances` and `beliefs` are empty or hold one entry per pose.
 struct Trajectory {
   std::vector<TimedPose> poses;
   std::vector<PoseCovariance> covariances;
+  std::vector<PoseBelief> beliefs;
 };
 
 }  // namespace autonav::core

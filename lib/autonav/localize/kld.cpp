@@ -92,7 +92,7 @@ long long PoseBins::CountBins(const std::vector<Particle>& particles) const {
   return std::unique(keys_.begin(), keys_.end()) - keys_.begin();
 }
 
-PoseEstimate BestClusterEstimate(const std::vector<Particle>& particles, const PoseBins& bins) {
+Clusters ClusterParticles(const std::vector<Particle>& particles, const PoseBins& bins) {
   const size_t n = particles.size();
   std::vector<uint64_t> key(n);
   for (size_t k = 0; k < n; ++k) key[k] = bins.Key(particles[k].pose);
@@ -126,26 +126,46 @@ PoseEstimate BestClusterEstimate(const std::vector<Particle>& particles, const P
       }
     }
   }
-  std::vector<int> cluster(n);
-  std::vector<double> weight(m, 0.0);
-  for (size_t k = 0; k < n; ++k) {
-    cluster[k] = Find(parent, index_of(key[k]));
-    weight[cluster[k]] += particles[k].weight;
-  }
-  int best = -1, count = 0;
+  // Number the clusters by their roots, in key order.
+  std::vector<int> number(m, -1);
+  Clusters c;
   for (int b = 0; b < m; ++b) {
-    if (Find(parent, b) != b) continue;
-    ++count;
-    if (best < 0 || weight[b] > weight[best]) best = b;
+    if (Find(parent, b) == b) {
+      number[b] = static_cast<int>(c.weight.size());
+      c.weight.push_back(0.0);
+    }
   }
-  PoseEstimate e = EstimateOf(particles, [&](size_t k) { return cluster[k] == best; });
-  e.clusters = count;
+  c.of.resize(n);
+  for (size_t k = 0; k < n; ++k) {
+    c.of[k] = number[Find(parent, index_of(key[k]))];
+    c.weight[c.of[k]] += particles[k].weight;
+  }
+  for (int i = 0; i < c.count(); ++i) {
+    if (c.best < 0 || c.weight[i] > c.weight[c.best]) c.best = i;
+  }
+  return c;
+}
+
+PoseEstimate ClusterEstimate(const std::vector<Particle>& particles, const Clusters& clusters,
+                             int cluster) {
+  PoseEstimate e = EstimateOf(particles, [&](size_t k) { return clusters.of[k] == cluster; });
+  e.clusters = clusters.count();
+  double total = 0;
+  for (double w : clusters.weight) total += w;
+  for (double w : clusters.weight) e.hypotheses += w >= kSignificantWeight * total;
+  if (total > 0) e.weight /= total;
   return e;
+}
+
+PoseEstimate BestClusterEstimate(const std::vector<Particle>& particles, const PoseBins& bins) {
+  const Clusters c = ClusterParticles(particles, bins);
+  if (c.best < 0) return {};
+  return ClusterEstimate(particles, c, c.best);
 }
 
 PoseEstimate WeightedEstimate(const std::vector<Particle>& particles) {
   PoseEstimate e = EstimateOf(particles, [](size_t) { return true; });
-  e.clusters = particles.empty() ? 0 : 1;
+  e.clusters = e.hypotheses = particles.empty() ? 0 : 1;
   return e;
 }
 

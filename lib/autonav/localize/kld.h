@@ -40,14 +40,30 @@ class PoseBins {
 struct PoseEstimate {
   core::Pose2 mean;
   core::PoseCovariance covariance;
-  double weight = 0;  // the cluster's share of the total weight
-  int clusters = 0;   // how many clusters the particles form
+  double weight = 0;   // the cluster's share of the total weight
+  int clusters = 0;    // how many clusters the particles form
+  int hypotheses = 0;  // how many of them hold at least kSignificantWeight of the weight
 };
 
-// Splits the particles into clusters of bins that touch (the 26 neighbours in x, y and heading,
-// amcl's rule) and returns the estimate of the heaviest cluster. The heading mean is circular,
-// its variance the weighted mean squared deviation from it. Deterministic: ties go to the
-// cluster with the smallest bin key.
+constexpr double kSignificantWeight = 0.01;
+
+// The particles split into clusters of bins that touch (the 26 neighbours in x, y and heading,
+// amcl's rule). Deterministic: clusters are numbered in the order of their smallest bin key,
+// and ties for the heaviest go to the lower number.
+struct Clusters {
+  std::vector<int> of;         // per particle: its cluster, 0 .. count() - 1
+  std::vector<double> weight;  // per cluster: the sum of its particles' weights
+  int best = -1;               // the heaviest cluster (-1: no particle)
+  int count() const { return static_cast<int>(weight.size()); }
+};
+Clusters ClusterParticles(const std::vector<Particle>& particles, const PoseBins& bins);
+
+// The estimate of one cluster: the weighted mean and covariance of its particles, the heading
+// mean circular and its variance the weighted mean squared deviation from it.
+PoseEstimate ClusterEstimate(const std::vector<Particle>& particles, const Clusters& clusters,
+                             int cluster);
+
+// The estimate of the heaviest cluster.
 PoseEstimate BestClusterEstimate(const std::vector<Particle>& particles, const PoseBins& bins);
 
 // The weighted estimate over all particles (one cluster).

@@ -48,6 +48,15 @@ void LocalizeOptions::Validate() const {
   Require(f.kidnap_prior > 0 && f.kidnap_prior < 1, "--kidnap-prior", "must lie in (0, 1)");
   Require(f.min_ess >= 0 && f.min_ess <= 1, "--min-ess", "must lie in [0, 1]");
   Require(f.free_clearance >= 0, "--free-clearance", "must be >= 0");
+  const VerdictOptions& v = verdict;
+  Require(v.converged_weight > 0.5 && v.converged_weight <= 1, "--converged-weight",
+          "must lie in (0.5, 1]");
+  Require(v.converged_updates >= 1, "--converged-updates", "must be >= 1");
+  Require(v.converged_std > 0, "--converged-std", "must be > 0");
+  Require(v.converged_fit >= 0 && v.converged_fit <= 1, "--converged-fit", "must lie in [0, 1]");
+  Require(v.lost_fit >= 0 && v.lost_fit <= v.converged_fit, "--lost-fit",
+          "must lie in [0, --converged-fit]");
+  Require(v.fit_distance >= 0, "--fit-distance", "must be >= 0 (0: from the map)");
   Require(start.global != start.initial.has_value(), "--initial",
           "give exactly one of --initial X,Y,THETA[,SX,SY,ST] and --global");
   Require(start.sx >= 0 && start.sy >= 0 && start.stheta >= 0, "--initial",
@@ -62,6 +71,7 @@ double SensorOptions::HitSigma(double resolution) const {
 namespace {
 void RegisterFilterFlags(CLI::App* app, FilterOptions* filter, std::string* alpha);
 void RegisterSensorFlags(CLI::App* app, SensorOptions* sensor);
+void RegisterVerdictFlags(CLI::App* app, VerdictOptions* verdict);
 }  // namespace
 
 void LocalizeFlags::Register(CLI::App* app, LocalizeOptions* o) {
@@ -78,9 +88,32 @@ void LocalizeFlags::Register(CLI::App* app, LocalizeOptions* o) {
   app->add_option("--seed", o->seed, "Random seed")->capture_default_str();
   RegisterFilterFlags(app, &o->filter, &alpha_);
   RegisterSensorFlags(app, &o->sensor);
+  RegisterVerdictFlags(app, &o->verdict);
 }
 
 namespace {
+
+void RegisterVerdictFlags(CLI::App* app, VerdictOptions* verdict) {
+  VerdictOptions& v = *verdict;
+  app->add_option("--converged-weight", v.converged_weight,
+                  "Converged: the best hypothesis holds this share of the weight")
+      ->capture_default_str();
+  app->add_option("--converged-updates", v.converged_updates,
+                  "Converged: for this many filter updates in a row")
+      ->capture_default_str();
+  app->add_option("--converged-std", v.converged_std,
+                  "Converged: with a position standard deviation of at most this, m")
+      ->capture_default_str();
+  app->add_option("--converged-fit", v.converged_fit,
+                  "Converged: and this share of the echoes ends near a wall at its pose")
+      ->capture_default_str();
+  app->add_option("--lost-fit", v.lost_fit,
+                  "Lost: fewer than this share of the echoes ends near a wall at the best pose")
+      ->capture_default_str();
+  app->add_option("--fit-distance", v.fit_distance,
+                  "An echo within this of an occupied cell fits, m (0: max(0.1, 1.5 cells))")
+      ->capture_default_str();
+}
 
 void RegisterFilterFlags(CLI::App* app, FilterOptions* filter, std::string* alpha) {
   FilterOptions& f = *filter;

@@ -95,11 +95,27 @@ struct StartOptions {
   long long skip = 0;  // scans of the log passed over before the first one used
 };
 
+// When the localizer trusts its estimate (core::PoseBelief): `converged` once the heaviest
+// particle cluster has held at least converged_weight of the weight, with a position standard
+// deviation of at most converged_std, and its pose has had at least converged_fit of the scan's
+// echoes within fit_distance of an occupied cell, at converged_updates filter updates in a
+// row; `lost` when that fit is below lost_fit; `ambiguous` otherwise. fit_distance 0 means
+// max(0.1 m, 1.5 map cells): an echo on a wall lands in the wall's cell or the one before it.
+struct VerdictOptions {
+  double converged_weight = 0.95;
+  int converged_updates = 5;
+  double converged_std = 0.3;  // metres
+  double converged_fit = 0.5;
+  double lost_fit = 0.25;
+  double fit_distance = 0;  // metres; 0: from the map
+};
+
 // Everything an-localize can set.
 struct LocalizeOptions {
   MotionOptions motion;
   SensorOptions sensor;
   FilterOptions filter;
+  VerdictOptions verdict;
   StartOptions start;
   uint64_t seed = 1;
 

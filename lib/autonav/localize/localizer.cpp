@@ -16,6 +16,22 @@ using core::FormatFixed;
 // Random streams of one seed: the filter's and nothing else yet, kept apart for later users.
 constexpr uint64_t kFilterStream = 1;
 
+// The alias search looks at the scans of the last kChainLength updates (about 4 m of driving
+// at the default update distance), at most kChainEchoes echoes each; it runs when the estimate
+// is about to be trusted and then every kRecheckUpdates updates while it is. An alias the
+// scans do not rule out makes the verdict ambiguous, and the filter gets
+// particles there (kAliasParticles holding kAliasShare of the weight) so it keeps both until
+// the scans tell them apart.
+constexpr size_t kChainLength = 150;
+constexpr size_t kMinChain = 5;
+constexpr int kChainEchoes = 90;
+constexpr int kRecheckUpdates = 100;
+constexpr size_t kAliasParticles = 300;
+constexpr double kAliasShare = 0.5;
+// The estimate moved more than this from where the odometry took the last one: another
+// hypothesis took over, and the chain starts again.
+constexpr double kJump = 0.5;
+
 void CheckInitial(const StartOptions& start, const grid::Map& map, const std::string& map_name) {
   if (!start.initial) return;
   const core::Vec2 p = start.initial->position();
@@ -37,7 +53,10 @@ Localizer::Localizer(const LocalizeOptions& options, const grid::Map& map,
       map_(map),
       field_(map, options.sensor.max_dist),
       filter_(options.filter, options.motion, map,
-              sim::Random::StreamSeed(options.seed, kFilterStream)) {
+              sim::Random::StreamSeed(options.seed, kFilterStream)),
+      fit_distance_(options.verdict.fit_distance > 0 ? options.verdict.fit_distance
+                                                     : std::max(0.1, 1.5 * map.resolution())),
+      alias_search_(map, field_, fit_distance_) {
   options_.Validate();
   CheckInitial(options_.start, map, map_name);
   if (!field_.has_obstacles()) {
@@ -59,22 +78,85 @@ void Localizer::Start(const core::LaserScan& scan) {
 }
 
 double Localizer::Fit(const ScanBeams& beams) const {
+  // The best over the particles, whatever the sensor model thinks of them.
+  double best = -1;
+  for (const Particle& p : filter_.particles()) {
+    best = std::max(best, FitAt(p.pose, beams, kFitDistance));
+  }
+  return best;
+}
+
+double Localizer::FitAt(const core::Pose2& pose, const ScanBeams& beams, double distance) const {
   constexpr int kMinEchoes = 5;
   if (beams.echoes() < kMinEchoes) return -1;
-  // The best over the particles, whatever the sensor model thinks of them.
-  int best = 0;
-  for (const Particle& p : filter_.particles()) {
-    int near = 0;
-    for (int m = 0; m < beams.echoes(); ++m) {
-      int i, j;
-      map_.WorldToCell(p.pose.Apply({beams.ex[m], beams.ey[m]}), &i, &j);
-      if (!map_.InBounds(i, j)) continue;
-      const double d = field_.At(i, j);
-      near += d < kFitDistance && d < field_.cap();
-    }
-    best = std::max(best, near);
+  int near = 0;
+  for (int m = 0; m < beams.echoes(); ++m) {
+    int i, j;
+    map_.WorldToCell(pose.Apply({beams.ex[m], beams.ey[m]}), &i, &j);
+    if (!map_.InBounds(i, j)) continue;
+    const double d = field_.At(i, j);
+    near += d < distance && d < field_.cap();
   }
-  return static_cast<double>(best) / beams.echoes();
+  return static_cast<double>(near) / beams.echoes();
+}
+
+void Localizer::Remember(const ScanBeams& beams, const core::Pose2& estimate,
+                         const core::Pose2& odometry) {
+  if (!chain_.empty()) {
+    const core::Pose2 moved =
+        core::Compose(chain_.back().pose, core::Between(last_update_odometry_, odometry));
+    if (std::hypot(moved.x - estimate.x, moved.y - estimate.y) > kJump) chain_.clear();
+  }
+  ChainScan scan;
+  const int n = beams.echoes();
+  const int take = std::min(n, kChainEchoes);
+  for (int k = 0; k < take; ++k) {
+    const int m = n * k / take;
+    scan.echoes.push_back({beams.ex[m], beams.ey[m]});
+  }
+  scan.pose = estimate;
+  chain_.push_back(std::move(scan));
+  if (chain_.size() > kChainLength) chain_.pop_front();
+}
+
+core::PoseBelief Localizer::Judge(const PoseEstimate& e, double fit,
+                                  std::optional<AliasResult>* alias) {
+  const VerdictOptions& v = options_.verdict;
+  // The position spread: the larger eigenvalue of the cluster's xy covariance.
+  const core::PoseCovariance& c = e.covariance;
+  const double half_trace = 0.5 * (c.xx + c.yy);
+  const double spread =
+      std::sqrt(std::max(0.0, half_trace + std::hypot(0.5 * (c.xx - c.yy), c.xy)));
+  // A scan with too few echoes to judge (fit -1) neither makes nor breaks the streak.
+  const bool fits = fit < 0 ? streak_ > 0 : fit >= v.converged_fit;
+  const bool good = e.weight >= v.converged_weight && spread <= v.converged_std && fits;
+  streak_ = good ? streak_ + 1 : 0;
+  ++since_check_;
+  // About to be trusted, or trusted for a while: is there another place that fits as well?
+  if (streak_ >= v.converged_updates &&
+      (streak_ == v.converged_updates || since_check_ >= kRecheckUpdates) &&
+      chain_.size() >= kMinChain) {
+    since_check_ = 0;
+    *alias = alias_search_.Search(chain_);
+    if ((*alias)->alias) {
+      streak_ = 0;
+      // The alias' pose now: the chain's last pose moved as the search moved the chain.
+      filter_.AddHypothesis(*(*alias)->alias, 0.1, 0.05, kAliasParticles, kAliasShare);
+    }
+  }
+  core::PoseBelief b;
+  b.hypotheses = e.hypotheses;
+  b.best_weight = e.weight;
+  using Status = core::PoseBelief::Status;
+  if (streak_ >= v.converged_updates) {
+    b.status = Status::kConverged;
+  } else if (fit >= 0 && fit < v.lost_fit && spread <= v.converged_std) {
+    // One concentrated hypothesis that does not fit: not a belief still spread over many places.
+    b.status = Status::kLost;
+  } else {
+    b.status = Status::kAmbiguous;
+  }
+  return b;
 }
 
 ScanResult Localizer::Process(const core::LaserScan& scan, std::vector<Particle>* cloud) {
@@ -95,6 +177,10 @@ ScanResult Localizer::Process(const core::LaserScan& scan, std::vector<Particle>
     covariance_ = e.covariance;
     clusters_ = e.clusters;
     particles_ = filter_.size();
+    best_fit_ = FitAt(e.mean, beams, fit_distance_);
+    Remember(beams, e.mean, scan.robot_pose);
+    belief_ = Judge(e, best_fit_, &r.alias_check);
+    if (r.alias_check && r.alias_check->alias) belief_.best_weight = filter_.Estimate().weight;
     last_update_odometry_ = scan.robot_pose;
   } else if (cloud) {
     *cloud = filter_.particles();
@@ -106,6 +192,8 @@ ScanResult Localizer::Process(const core::LaserScan& scan, std::vector<Particle>
   r.covariance = covariance_;
   r.particles = particles_;
   r.clusters = clusters_;
+  r.belief = belief_;
+  r.best_fit = best_fit_;
   return r;
 }
 
@@ -148,6 +236,16 @@ LocalizeResult Localize(const LocalizeOptions& options, const grid::Map& map,
     }
     result.trajectory.poses.push_back(r.pose);
     result.trajectory.covariances.push_back(r.covariance);
+    result.trajectory.beliefs.push_back(r.belief);
+    const bool converged = r.belief.status == core::PoseBelief::Status::kConverged;
+    if (!converged) result.converged_from = -1;
+    if (converged && result.converged_from < 0) result.converged_from = index;
+    result.lost_scans += r.belief.status == core::PoseBelief::Status::kLost;
+    if (r.alias_check) {
+      ++result.alias_searches;
+      result.aliases += r.alias_check->alias.has_value();
+      result.last_alias = r.alias_check;
+    }
     if (hooks.progress) hooks.progress(index, r);
   }
   if (result.scans == 0) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "autonav/core/trajectory.h"
 #include "autonav/grid/map.h"
 #include "autonav/io/carmen_log.h"
+#include "autonav/localize/alias_search.h"
 #include "autonav/localize/distance_field.h"
 #include "autonav/localize/localize_options.h"
 #include "autonav/localize/particle_filter.h"
@@ -27,9 +29,13 @@ struct ScanResult {
   core::PoseCovariance covariance;
   size_t particles = 0;
   int clusters = 0;
-  double fit = -1;  // first scan, --initial only: the largest share, over the particles, of
-                    // its echoes that end within kFitDistance of an occupied cell (-1: too few
-                    // echoes to tell, or --global, where the particles may be anywhere)
+  core::PoseBelief belief;                 // whether to trust `pose` (as of the last update)
+  std::optional<AliasResult> alias_check;  // the alias search run at this scan, if any
+  double best_fit = -1;  // at the last update: the share of the echoes within the fit
+                         // distance of an occupied cell at the estimate (-1: too few echoes)
+  double fit = -1;       // first scan, --initial only: the largest share, over the particles, of
+                         // its echoes that end within kFitDistance of an occupied cell (-1: too few
+                         // echoes to tell, or --global, where the particles may be anywhere)
 };
 
 // Tracks the robot on a known map scan by scan (amcl as a library): the first scan starts the
@@ -53,6 +59,15 @@ class Localizer {
  private:
   void Start(const core::LaserScan& scan);
   double Fit(const ScanBeams& beams) const;
+  // The share of the echoes of `beams` within `distance` of an occupied cell seen from `pose`,
+  // -1 when there are too few echoes to tell.
+  double FitAt(const core::Pose2& pose, const ScanBeams& beams, double distance) const;
+  // The verdict after an update whose estimate is `e` and fit `fit`; runs the alias search
+  // when the estimate is about to be trusted (its result goes to *alias).
+  core::PoseBelief Judge(const PoseEstimate& e, double fit, std::optional<AliasResult>* alias);
+  // Adds the update's scan to the chain of scans along the estimate's path (`odometry` is the
+  // scan's, last_update_odometry_ still the previous update's).
+  void Remember(const ScanBeams& beams, const core::Pose2& estimate, const core::Pose2& odometry);
 
   LocalizeOptions options_;
   const grid::Map& map_;
@@ -65,6 +80,13 @@ class Localizer {
   core::PoseCovariance covariance_;
   size_t particles_ = 0;
   int clusters_ = 0;
+  double fit_distance_ = 0;
+  int streak_ = 0;  // updates in a row that met the convergence test
+  AliasSearch alias_search_;
+  std::deque<ChainScan> chain_;  // the last scans along the estimate's path
+  int since_check_ = 0;          // updates since the last alias search
+  core::PoseBelief belief_;
+  double best_fit_ = -1;
 };
 
 // The totals of a run over a log.
@@ -74,9 +96,15 @@ struct LocalizeResult {
   long long skipped_scans = 0;  // passed over by --skip
   long long updates = 0;        // filter updates
   long long resamples = 0;
-  long long injected = 0;                 // random particles in all
-  double particle_updates = 0;            // the sum over updates of the particle count
-  double first_fit = -1;                  // ScanResult::fit of the first scan
+  long long injected = 0;         // random particles in all
+  double particle_updates = 0;    // the sum over updates of the particle count
+  double first_fit = -1;          // ScanResult::fit of the first scan
+  long long converged_from = -1;  // the scan (0 = the first used) from which the status stayed
+                                  // converged to the end, -1 if the last one is not
+  long long lost_scans = 0;       // scans whose status was lost
+  long long alias_searches = 0;   // AliasSearch runs, and how many found an alias
+  long long aliases = 0;
+  std::optional<AliasResult> last_alias;  // the last search's result
   std::vector<Particle> final_particles;  // the cloud after the last scan
   double loop_seconds = 0;  // wall-clock time of the scan loop (reading and filtering; the
                             // map's distance field excluded)

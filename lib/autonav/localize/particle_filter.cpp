@@ -14,6 +14,30 @@ namespace {
 // The largest injection probability: even a belief that explains nothing keeps some draws.
 constexpr double kMaxInjection = 0.95;
 
+// A cluster holding at least this share of the weight is a hypothesis: resampling keeps its
+// share and at least kMinHypothesisDraws particles for it (see DrawMoved).
+constexpr double kHypothesisWeight = 1e-3;
+constexpr size_t kMinHypothesisDraws = 20;
+
+// The factor on the weight of a particle whose motion since the last update crossed an
+// occupied cell: a robot does not drive through walls, so that hypothesis is all but ruled out
+// (not zero: the map may show a wall where an open door now is).
+constexpr double kCrossingPenalty = 1e-3;
+
+// Whether the straight move from a to b passes through an occupied cell of `map`, tested at
+// half-cell steps (end points included).
+bool CrossesOccupied(const grid::Map& map, const core::Pose2& a, const core::Pose2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const int steps = 1 + core::CeilToInt(2 * std::hypot(dx, dy) / map.resolution());
+  for (int s = 0; s <= steps; ++s) {
+    const double f = static_cast<double>(s) / steps;
+    int i, j;
+    map.WorldToCell({a.x + f * dx, a.y + f * dy}, &i, &j);
+    if (map.InBounds(i, j) && map.at(i, j) == grid::Cell::kOccupied) return true;
+  }
+  return false;
+}
+
 // log(exp(a) + exp(b)) without overflow.
 double LogAdd(double a, double b) {
   const double m = std::max(a, b);
@@ -61,6 +85,7 @@ ParticleFilter::ParticleFilter(const FilterOptions& filter, const MotionOptions&
                                const grid::Map& map, uint64_t seed)
     : options_(filter),
       motion_(motion),
+      map_(map),
       free_(map, filter.free_clearance),
       bins_(filter.bin_xy, filter.bin_theta),
       cluster_bins_(0.5, 10 * std::numbers::pi / 180),
@@ -101,8 +126,20 @@ void ParticleFilter::InitGlobal() {
 long long ParticleFilter::Predict(const core::Pose2& delta) {
   const MotionStep step = motion_.Decompose(delta);
   if (resample_pending_) return Resample(step);
-  for (Particle& p : particles_) p.pose = MotionModel::Sample(p.pose, step, rng_);
+  for (Particle& p : particles_) {
+    const core::Pose2 from = p.pose;
+    p.pose = MotionModel::Sample(from, step, rng_);
+    if (CrossesOccupied(map_, from, p.pose)) p.weight *= kCrossingPenalty;
+  }
+  Normalize(&particles_);
   return -1;
+}
+
+void ParticleFilter::Normalize(std::vector<Particle>* particles) {
+  double total = 0;
+  for (const Particle& p : *particles) total += p.weight;
+  if (total <= 0) return;
+  for (Particle& p : *particles) p.weight /= total;
 }
 
 CorrectionInfo ParticleFilter::Correct(const SensorModel& model, const ScanBeams& beams) {
@@ -171,12 +208,23 @@ void ParticleFilter::Reweight(double beta) {
     log_likelihood_[k] = std::log(particles_[k].weight) + beta * log_likelihood_[k];
     log_max = std::max(log_max, log_likelihood_[k]);
   }
-  double total = 0;
   for (size_t k = 0; k < particles_.size(); ++k) {
     particles_[k].weight = std::exp(log_likelihood_[k] - log_max);
-    total += particles_[k].weight;
   }
-  for (Particle& p : particles_) p.weight /= total;
+  Normalize(&particles_);
+}
+
+void ParticleFilter::AddHypothesis(const core::Pose2& pose, double sxy, double stheta, size_t count,
+                                   double share) {
+  if (count == 0 || share <= 0 || share >= 1) return;
+  for (Particle& p : particles_) p.weight *= 1 - share;
+  for (size_t k = 0; k < count; ++k) {
+    const core::Pose2 q{pose.x + rng_.Normal(sxy), pose.y + rng_.Normal(sxy),
+                        core::NormalizeAngle(pose.theta + rng_.Normal(stheta))};
+    particles_.push_back({q, share / static_cast<double>(count)});
+  }
+  injected_.resize(particles_.size(), 0);
+  Normalize(&particles_);
 }
 
 double ParticleFilter::TemperedEss(double beta) const {
@@ -223,17 +271,48 @@ double ParticleFilter::InjectionProbability() const {
   return std::max(0.0, 1.0 - std::exp(log_ratio) / options_.recovery_ratio);
 }
 
-void ParticleFilter::DrawMoved(size_t n, const MotionStep& step) {
-  drawn_.clear();
-  const double share = 1.0 / n;
+void ParticleFilter::DrawFrom(const std::vector<size_t>& members, size_t n, double mass,
+                              const MotionStep& step) {
+  double total = 0;
+  for (size_t k : members) total += particles_[k].weight;
+  const double share = total / n;
   const double r = rng_.Uniform() * share;
   size_t i = 0;
-  double c = particles_[0].weight;
+  double c = particles_[members[0]].weight;
   for (size_t m = 0; m < n; ++m) {
     const double u = r + m * share;
-    while (u > c && i + 1 < particles_.size()) c += particles_[++i].weight;
-    drawn_.push_back({MotionModel::Sample(particles_[i].pose, step, rng_), share});
+    while (u > c && i + 1 < members.size()) c += particles_[members[++i]].weight;
+    const core::Pose2& from = particles_[members[i]].pose;
+    const core::Pose2 to = MotionModel::Sample(from, step, rng_);
+    const double penalty = CrossesOccupied(map_, from, to) ? kCrossingPenalty : 1.0;
+    drawn_.push_back({to, penalty * mass / n});
   }
+}
+
+void ParticleFilter::DrawMoved(size_t n, const MotionStep& step) {
+  // Low-variance draws within each hypothesis, as many as its share of n (at least
+  // kMinHypothesisDraws), each drawn particle carrying an equal part of the hypothesis' weight.
+  // Plain resampling lets the shares of hypotheses that fit equally well (look-alike rooms)
+  // drift at random until one of them is gone, and the filter then converges to it without any
+  // evidence; here only the likelihood moves weight between them. The clusters below
+  // kHypothesisWeight are drawn from together, in proportion to their weight.
+  drawn_.clear();
+  std::vector<size_t> rest;
+  double rest_mass = 0;
+  for (int c = 0; c < clusters_.count(); ++c) {
+    const double w = clusters_.weight[c];
+    if (w < kHypothesisWeight) {
+      rest.insert(rest.end(), members_[c].begin(), members_[c].end());
+      rest_mass += w;
+      continue;
+    }
+    const size_t draws =
+        std::max(kMinHypothesisDraws, static_cast<size_t>(std::lround(w * static_cast<double>(n))));
+    DrawFrom(members_[c], draws, w, step);
+  }
+  const auto rest_draws = static_cast<size_t>(rest_mass * static_cast<double>(n) + rng_.Uniform());
+  if (!rest.empty() && rest_draws > 0) DrawFrom(rest, rest_draws, rest_mass, step);
+  Normalize(&drawn_);
 }
 
 long long ParticleFilter::Resample(const MotionStep& step) {
@@ -241,6 +320,9 @@ long long ParticleFilter::Resample(const MotionStep& step) {
   // KLD-sampling: grow the sample until it holds the bound for the bins it fills.
   const auto lo = static_cast<size_t>(options_.min_particles);
   const auto hi = static_cast<size_t>(options_.max_particles);
+  clusters_ = ClusterParticles(particles_, cluster_bins_);
+  members_.assign(clusters_.count(), {});
+  for (size_t k = 0; k < particles_.size(); ++k) members_[clusters_.of[k]].push_back(k);
   size_t n = lo;
   while (true) {
     DrawMoved(n, step);
@@ -279,9 +361,7 @@ long long ParticleFilter::AddRandomParticles(size_t most) {
   const double weight = (eps / q) * (1 - q) / (1 - eps) / n;
   for (size_t k = 0; k < extra; ++k) drawn_.push_back({free_.Sample(rng_), weight});
   injected_.resize(drawn_.size(), 1);
-  double total = 0;
-  for (const Particle& p : drawn_) total += p.weight;
-  for (Particle& p : drawn_) p.weight /= total;
+  Normalize(&drawn_);
   return static_cast<long long>(extra);
 }
 

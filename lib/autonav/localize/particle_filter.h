@@ -71,6 +71,11 @@ class ParticleFilter {
   // no scored beam changes nothing.
   CorrectionInfo Correct(const SensorModel& model, const ScanBeams& beams);
 
+  // Adds `count` particles around `pose` (Gaussian, standard deviations sxy and stheta) that
+  // hold `share` of the weight afterwards: a place the filter must keep considering.
+  void AddHypothesis(const core::Pose2& pose, double sxy, double stheta, size_t count,
+                     double share);
+
   // The estimate of the heaviest cluster.
   PoseEstimate Estimate() const { return BestClusterEstimate(particles_, cluster_bins_); }
   const std::vector<Particle>& particles() const { return particles_; }
@@ -81,8 +86,13 @@ class ParticleFilter {
   double EffectiveSampleSize() const;
 
  private:
-  // Low-variance draws of n particles from the weighted set into drawn_, each moved by `step`.
+  // Resampling's draws of about n particles from the weighted set into drawn_, each moved by
+  // `step`, every hypothesis keeping its weight (clusters_ and members_ describe the set).
   void DrawMoved(size_t n, const MotionStep& step);
+  // Low-variance draws of n particles from the particles `members`, moved by `step`, carrying
+  // `mass` between them (a draw whose move crossed an occupied cell carries less).
+  void DrawFrom(const std::vector<size_t>& members, size_t n, double mass, const MotionStep& step);
+  static void Normalize(std::vector<Particle>* particles);
   long long Resample(const MotionStep& step);
   // After drawing: random particles with the recovery's probability p, p `most` of them (at
   // most `most` particles in all), weighted so that they hold kidnap_prior of the mass.
@@ -101,12 +111,15 @@ class ParticleFilter {
 
   FilterOptions options_;
   MotionModel motion_;
+  const grid::Map& map_;
   FreeSpace free_;
   PoseBins bins_;          // KLD-sampling's histogram
   PoseBins cluster_bins_;  // the clustering's (amcl's 0.5 m, 10 degrees)
   sim::Random rng_;
   std::vector<Particle> particles_;
   std::vector<Particle> drawn_;
+  Clusters clusters_;                         // of particles_, at a resampling
+  std::vector<std::vector<size_t>> members_;  // the particles of each of clusters_
   std::vector<uint8_t> injected_;  // per particle: drawn at random at the last resampling
   std::vector<double> log_likelihood_;
   double log_w_slow_ = 0;  // log of the recovery's running sums (see Correct)
