@@ -28,3 +28,6 @@ for world in environment-1 environment-2; do
   cat "$out/compare/$world/compare.md"
 done
 python3 "$here/localize.py" "$out/localize" -- --beams 180 --sigma-hit 0.05 --alpha 0.01,0.002,0.005,0.002
+# Global localization in repeated, symmetric offices and kidnappings there (issue 25; ~7 min):
+# bench/results/global-offices.md.
+python3 "$here/global_offices.py" "$out/global-offices" --seeds 101-110

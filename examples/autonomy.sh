@@ -5,7 +5,15 @@
 #   -> an-analyze -> an-encode -> an-solve -> an-extract -> an-check (on the SLAM map)
 #   -> an-sim follow (drive the plan in the TRUE world) -> reached the goal?
 # Every file stays in the output folder, with one picture per stage and index.html showing them.
-# Exit 0 only when the robot reached the goal.
+# Exit 0 when the robot reached the goal; 1 when it did not (or drove off its guarantee); 2 on
+# bad usage; 3 when it stopped before driving, with the reason on stderr: not localized, an-slam
+# and an-localize disagreeing, or a goal that is not known free space.
+#
+# The robot (radius 0.2 m) follows the plan in tracking mode: it stops at every way-point and
+# turns on the spot, so it stays within a few centimetres of the plan's segments (the bound d,
+# 0.05 m, is checked: the drive's largest deviation is measured and reported). The plan is made
+# at R + d + 0.05 m of map error (--inflate, 0.3 m) and the driven true trajectory is checked
+# with an-check's swept disc at R in the true world.
 #
 # usage: examples/autonomy.sh WORLD.yaml --start X,Y,THETA --goal X,Y
 #          [--seed S] [--out DIR] [--inflate R] [--max-step V] [--coverage C] [--goal-tolerance D]
@@ -57,6 +65,8 @@ stage() {
 # Row `which` (1 first, -1 last) of a CSV's data, comments and header skipped, as x,y[,theta].
 row() { grep -v '^#' "$1" | tail -n +2 | { if [ "$2" = -1 ]; then tail -1; else head -1; fi; }; }
 pose_xy() { cut -d, -f2,3; }
+# The status column of an an-localize row (converged, ambiguous, lost).
+status_of() { cut -d, -f9; }
 pose_xyt() { cut -d, -f2,3,4; }
 
 # 1. Explore the true world, recording lidar and (noisy) odometry.
@@ -71,18 +81,49 @@ stage slam an-slam "$out/explore.clf" -o "$out/map.yaml" --trajectory "$out/slam
 an-render "$out/map.yaml" --trajectory "$out/explore-truth.csv:green:truth" \
   --trajectory "$out/slam.csv:red:an-slam" -o "$out/2-map.png" -q
 
-# 3. Find the robot on that map from the last third of the log, without being told where.
+# 3. Find the robot on that map from the last third of the log, without being told where. The
+# pose is used only when the filter says it converged (one hypothesis, its scans fitting the map,
+# no other place of the map explaining them as well: docs/localize.md) and agrees with SLAM's
+# own last pose, which is in the same map frame. Otherwise the robot "keeps driving": the filter
+# is run again from earlier in the log, with more of the route as evidence; if even the whole
+# log leaves it ambiguous, the loop stops rather than plan from a pose it cannot trust.
 scans=$(grep -c '^FLASER\|^ROBOTLASER1' "$out/explore.clf")
-skip=$((scans * 2 / 3))
-# A filter update every 0.1 m or 15 degrees instead of amcl's 0.2 m / 30: in a building of
-# look-alike rooms the global start needs the evidence (measured on two environment-2 maps: 8/10
-# and 7/10 particle seeds converged at the defaults, 10/10 and 10/10 with these).
-stage localize an-localize "$out/map.yaml" "$out/explore.clf" --global --skip "$skip" \
-  --update-min-d 0.1 --update-min-a 0.26 \
-  --seed "$seed" -o "$out/localize.csv" --particles-out "$out/particles.csv" -q
+localize_from() {
+  # A filter update every 0.1 m or 15 degrees instead of amcl's 0.2 m / 30: in a building of
+  # look-alike rooms the global start needs the evidence.
+  an-localize "$out/map.yaml" "$out/explore.clf" --global --skip "$1" \
+    --update-min-d 0.1 --update-min-a 0.26 --seed "$seed" -o "$out/localize.csv" \
+    --particles-out "$out/particles.csv" -q
+}
+localize_stage() {
+  local skip
+  for skip in $((scans * 2 / 3)) $((scans / 3)) 0; do
+    localize_from "$skip"
+    status=$(row "$out/localize.csv" -1 | status_of)
+    echo "localize: from scan $skip of $scans: $status" >>"$out/localize.log"
+    [ "$status" = converged ] && break
+  done
+  echo "$skip" >"$out/localize-skip.txt"
+}
+stage localize localize_stage
+skip=$(cat "$out/localize-skip.txt")
 an-render "$out/map.yaml" --trajectory "$out/localize.csv:red:an-localize --global" \
   --particles "$out/particles.csv" -o "$out/3-localize.png" -q
 here=$(row "$out/localize.csv" -1 | pose_xy)
+status=$(row "$out/localize.csv" -1 | status_of)
+if [ "$status" != converged ]; then
+  echo "autonomy: stopped: the robot is not localized ($status even from the start of the log;" \
+    "last line of $out/localize.log); no plan is made from an unverified pose" >&2
+  exit 3
+fi
+slam_here=$(row "$out/slam.csv" -1 | pose_xy)
+disagree=$(python3 -c "import math; a=[float(v) for v in '$here'.split(',')]; \
+b=[float(v) for v in '$slam_here'.split(',')]; print('%.3f' % math.hypot(a[0]-b[0], a[1]-b[1]))")
+if python3 -c "import sys; sys.exit(0 if $disagree > 0.3 else 1)"; then
+  echo "autonomy: stopped: an-localize ($here) and an-slam ($slam_here) disagree by $disagree m" \
+    "on where the robot is; trusting neither" >&2
+  exit 3
+fi
 
 # 4. Plan from there to the goal with the SMT pipeline, on the SLAM map.
 stage analyze an-analyze "$out/map.yaml" -o "$out/obstacles.csv" -q
@@ -123,6 +164,8 @@ plan_stage() {
       fi
     done
     [ -s "$out/escape-astar.csv" ] || { echo "autonomy: error: no escape path from $here" >&2; return 1; }
+    echo "autonomy: the start $here lies within $inflate m of a wall; it first leaves along an A*" \
+      "path at $escape_inflate m clearance, and the SMT plan starts where the full clearance begins" >&2
     smt_start=""
     echo "i,x,y" >"$out/escape.csv"
     while IFS=, read -r i x y; do
@@ -163,6 +206,13 @@ PY
   an-check "$out/map.yaml" "$out/plan.csv" --inflate "$escape_inflate" --start "$here" \
     --goal "$goal" -q
 }
+# A goal the map does not show as free (unknown, or a wall): say so and stop.
+printf 'i,x,y\n0,%s\n' "$goal" >"$out/goal.csv"
+if ! an-check "$out/map.yaml" "$out/goal.csv" --inflate 0.2 -q 2>"$out/goal-check.txt"; then
+  echo "autonomy: stopped: the goal $goal is not known free space on the SLAM map" \
+    "($(cat "$out/goal-check.txt"))" >&2
+  exit 3
+fi
 stage plan plan_stage
 an-render "$out/map.yaml" --obstacles "$out/obstacles.csv" --inflate "$inflate" \
   --plan "$out/plan.csv:blue:SMT plan (M=$steps)" -o "$out/5-plan.png" -q
@@ -193,8 +243,22 @@ with open(sys.argv[4], "w") as f:
         f.write(f"{int(i)},{wx:.6f},{wy:.6f}\n")
 PY
 drive_status=0
+radius=0.2 track_bound=0.05
 stage drive an-sim follow "$world" "$out/plan-world.csv" --start "$truly" --seed "$seed" \
-  --radius 0.2 --tolerance 0.05 -o "$out/drive.clf" --truth "$out/drive-truth.csv" -q || drive_status=$?
+  --radius "$radius" --tolerance 0.05 --corner 0.05 --stats "$out/drive.json" \
+  -o "$out/drive.clf" --truth "$out/drive-truth.csv" -q || drive_status=$?
+deviation=$(python3 -c "import json; print('%.3f' % json.load(open('$out/drive.json'))['max_deviation'])" \
+  2>/dev/null || echo nan)
+echo "deviation $deviation" | tee -a "$times"
+# The guarantee, checked on what happened: the true path swept by the robot's disc.
+python3 - "$out/drive-truth.csv" "$out/driven.csv" <<'PY'
+import sys
+lines = [l for l in open(sys.argv[1]).read().splitlines() if l and not l.startswith("#")][1:]
+with open(sys.argv[2], "w") as f:
+    f.write("i,x,y\n" + "".join(f"{i},{l.split(',')[1]},{l.split(',')[2]}\n" for i, l in enumerate(lines)))
+PY
+swept=ok
+an-check "$world" "$out/driven.csv" --inflate "$radius" -q 2>"$out/driven-check.txt" || swept=failed
 an-render "$world" --plan "$out/plan-world.csv:blue:plan (in the world)" \
   --trajectory "$out/drive-truth.csv:green:driven (truth)" -o "$out/6-drive.png" -q
 
@@ -220,6 +284,13 @@ echo "goal_distance $miss" | tee -a "$times"
   echo "</body></html>"
 } >"$out/index.html"
 
+if [ "$swept" != ok ]; then
+  echo "autonomy: the driven path left the robot's clearance: $(cat "$out/driven-check.txt")" >&2
+  exit 1
+fi
+if python3 -c "import sys; sys.exit(0 if '$deviation' == 'nan' or $deviation > $track_bound else 1)"; then
+  echo "autonomy: the drive deviated $deviation m from the plan, more than its bound $track_bound m" >&2
+fi
 if [ "$drive_status" != 0 ] || ! python3 -c "import sys; sys.exit(0 if $miss <= $goal_tolerance else 1)"; then
   echo "autonomy: the robot did not reach the goal ($miss m off); see $out/index.html" >&2
   exit 1
