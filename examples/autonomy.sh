@@ -10,7 +10,8 @@
 # and an-localize disagreeing, or a goal that is not known free space.
 #
 # The robot (radius 0.2 m) follows the plan in tracking mode: it stops at every way-point and
-# turns on the spot, so it stays within a few centimetres of the plan's segments (the bound d,
+# turns on the spot until it faces the next one within 0.05 rad (an-sim follow --corner 0.05
+# --turn-in-place 0.05), so it stays within a few centimetres of the plan's segments (the bound d,
 # 0.05 m, is checked: the drive's largest deviation is measured and reported). The plan is made
 # at R + d + 0.05 m of map error (--inflate, 0.3 m) and the driven true trajectory is checked
 # with an-check's swept disc at R in the true world.
@@ -245,7 +246,7 @@ PY
 drive_status=0
 radius=0.2 track_bound=0.05
 stage drive an-sim follow "$world" "$out/plan-world.csv" --start "$truly" --seed "$seed" \
-  --radius "$radius" --tolerance 0.05 --corner 0.05 --stats "$out/drive.json" \
+  --radius "$radius" --tolerance 0.05 --corner 0.05 --turn-in-place 0.05 --stats "$out/drive.json" \
   -o "$out/drive.clf" --truth "$out/drive-truth.csv" -q || drive_status=$?
 deviation=$(python3 -c "import json; print('%.3f' % json.load(open('$out/drive.json'))['max_deviation'])" \
   2>/dev/null || echo nan)

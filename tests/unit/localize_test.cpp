@@ -467,8 +467,11 @@ TEST(VerdictTest, TwoIdenticalRoomsStayAmbiguous) {
   }
   const core::PoseBelief& last = r.trajectory.beliefs.back();
   EXPECT_EQ(last.status, Status::kAmbiguous);
-  EXPECT_GE(last.hypotheses, 2);
-  EXPECT_LT(last.best_weight, LocalizeOptions().verdict.converged_weight);
+  // What kept it from converging: the alias search found the other room, 5 m to the side.
+  EXPECT_GT(r.alias_searches, 0);
+  ASSERT_TRUE(r.last_alias && r.last_alias->alias);
+  EXPECT_NEAR(std::abs(r.last_alias->alias->x - r.trajectory.poses.back().x), 5.0, 0.3);
+  EXPECT_NEAR(r.last_alias->alias->y, r.trajectory.poses.back().y, 0.3);
 }
 
 TEST(VerdictTest, APillarInTheOtherRoomSettlesIt) {

@@ -11,10 +11,12 @@
 namespace autonav::localize {
 namespace {
 
-constexpr int kCoarseEchoes = 30;    // echoes of the last scan scored at every grid pose
+constexpr size_t kCoarseScans = 6;   // the last scans scored together at every grid pose,
+constexpr int kCoarseEchoes = 12;    // this many echoes of each
+constexpr int kRefineEchoes = 60;    // echoes of the last scan a candidate is refined on
 constexpr size_t kShortlist = 4000;  // grid poses ranked
-constexpr size_t kCandidates = 40;   // of them, the best apart from each other refined
-constexpr size_t kChained = 8;       // of them, the best moved chains refined
+constexpr size_t kCandidates = 200;  // of them, the best apart from each other refined
+constexpr size_t kChained = 16;      // of them, the best moved chains refined
 constexpr double kRobotRoom = 0.15;  // metres of free space a grid position needs
 constexpr size_t kRayStride = 3;
 constexpr double kMinEvidence =
@@ -46,11 +48,15 @@ AliasSearch::AliasSearch(const grid::Map& map, const DistanceField& field, doubl
     : map_(map), field_(field), fit_distance_(fit_distance) {
   const int w = map.width(), h = map.height();
   blurred_.resize(static_cast<size_t>(w) * h);
+  sharp_.resize(static_cast<size_t>(w) * h);
+  const double sharp = std::max(kSharp, map.resolution());
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
       const double d = field.At(i, j);
       blurred_[static_cast<size_t>(j) * w + i] =
           static_cast<float>(std::exp(-d * d / (2 * kBlur * kBlur)));
+      sharp_[static_cast<size_t>(j) * w + i] =
+          static_cast<float>(std::exp(-d * d / (2 * sharp * sharp)));
     }
   }
   const int stride = std::max(1, core::RoundToInt(kGridStep / map.resolution()));
@@ -66,28 +72,49 @@ AliasSearch::AliasSearch(const grid::Map& map, const DistanceField& field, doubl
   }
 }
 
-double AliasSearch::Soft(const std::vector<core::Vec2>& points, const core::Pose2& pose) const {
+double AliasSearch::Soft(const std::vector<core::Vec2>& points, const core::Pose2& pose,
+                         const std::vector<float>& table) const {
+  // Interpolated between cell centres: a refinement below the cell size needs a score that
+  // changes below it (with one value per cell, a twin's climb stopped anywhere on a plateau,
+  // up to a cell off, and lost echoes that the estimate kept).
   const double inv = 1.0 / map_.resolution();
   const double c = std::cos(pose.theta) * inv, s = std::sin(pose.theta) * inv;
-  const double px = (pose.x - map_.origin().x) * inv, py = (pose.y - map_.origin().y) * inv;
-  return SoftCells(points, px, py, c, s);
+  const double px = (pose.x - map_.origin().x) * inv - 0.5;
+  const double py = (pose.y - map_.origin().y) * inv - 0.5;
+  const int w = map_.width(), h = map_.height();
+  auto at = [&](int i, int j) {
+    return i < 0 || j < 0 || i >= w || j >= h ? 0.0f : table[static_cast<size_t>(j) * w + i];
+  };
+  double sum = 0;
+  for (const core::Vec2& p : points) {
+    const double gx = px + c * p.x - s * p.y, gy = py + s * p.x + c * p.y;
+    if (gx < -1 || gy < -1 || gx >= w || gy >= h) continue;
+    const int i = static_cast<int>(std::floor(gx)), j = static_cast<int>(std::floor(gy));
+    const double fx = gx - i, fy = gy - j;
+    sum += (1 - fy) * ((1 - fx) * at(i, j) + fx * at(i + 1, j)) +
+           fy * ((1 - fx) * at(i, j + 1) + fx * at(i + 1, j + 1));
+  }
+  return sum;
 }
 
 double AliasSearch::SoftCells(const std::vector<core::Vec2>& points, double px, double py, double c,
-                              double s) const {
+                              double s, const std::vector<float>& table) const {
   const int w = map_.width(), h = map_.height();
   double sum = 0;
   for (const core::Vec2& p : points) {
     const double gx = px + c * p.x - s * p.y, gy = py + s * p.x + c * p.y;
     if (gx < 0 || gy < 0 || gx >= w || gy >= h) continue;
-    sum += blurred_[static_cast<size_t>(gy) * w + static_cast<size_t>(gx)];
+    sum += table[static_cast<size_t>(gy) * w + static_cast<size_t>(gx)];
   }
   return sum;
 }
 
-double AliasSearch::SoftChain(const std::deque<ChainScan>& chain, const core::Pose2& move) const {
+double AliasSearch::SoftChain(const std::deque<ChainScan>& chain, const core::Pose2& move,
+                              const std::vector<float>& table) const {
   double sum = 0;
-  for (const ChainScan& scan : chain) sum += Soft(scan.echoes, core::Compose(move, scan.pose));
+  for (const ChainScan& scan : chain) {
+    sum += Soft(scan.sparse, core::Compose(move, scan.pose), table);
+  }
   return sum;
 }
 
@@ -168,10 +195,11 @@ AliasSearch::Evidence AliasSearch::Compare(const std::vector<int8_t>& estimate,
 }
 
 template <typename Score>
-core::Pose2 AliasSearch::Climb(core::Pose2 pose, double step_xy, double step_theta,
-                               Score score) const {
+core::Pose2 AliasSearch::Climb(core::Pose2 pose, double step_xy, double step_theta, double min_xy,
+                               double min_theta, Score score) const {
   double best = score(pose);
-  for (int iteration = 0; iteration < 200 && (step_xy > 0.01 || step_theta > 0.004); ++iteration) {
+  for (int iteration = 0; iteration < 300 && (step_xy > min_xy || step_theta > min_theta);
+       ++iteration) {
     const core::Pose2 probes[6] = {{pose.x + step_xy, pose.y, pose.theta},
                                    {pose.x - step_xy, pose.y, pose.theta},
                                    {pose.x, pose.y + step_xy, pose.theta},
@@ -196,16 +224,27 @@ core::Pose2 AliasSearch::Climb(core::Pose2 pose, double step_xy, double step_the
   return pose;
 }
 
-AliasResult AliasSearch::Search(const std::deque<ChainScan>& chain) const {
+AliasResult AliasSearch::Search(const std::deque<ChainScan>& chain,
+                                const std::vector<core::Pose2>& known) const {
   AliasResult result;
   if (chain.empty()) return result;
   const core::Pose2 estimate = chain.back().pose;
   const core::Pose2 to_origin = core::Inverse(estimate);
   // The estimate gets the same rigid refinement as every candidate.
   auto chain_score = [&](const core::Pose2& q) {
-    return SoftChain(chain, core::Compose(q, to_origin));
+    return SoftChain(chain, core::Compose(q, to_origin), blurred_);
   };
-  const core::Pose2 settled = Climb(estimate, 0.05, 0.02, chain_score);
+  // The last refinement against the sharp field, to a few millimetres: an alias that is only
+  // roughly aligned would lose echoes that a perfectly aligned one keeps, and a twin in a
+  // symmetric building would be ruled out by that loss alone.
+  auto sharp_score = [&](const core::Pose2& q) {
+    return SoftChain(chain, core::Compose(q, to_origin), sharp_);
+  };
+  auto settle = [&](const core::Pose2& q) {
+    return Climb(Climb(q, 0.05, 0.02, 0.01, 0.004, chain_score), 0.02, 0.005, 0.002, 0.0005,
+                 sharp_score);
+  };
+  const core::Pose2 settled = settle(estimate);
   std::vector<int8_t> estimate_scores, scores;
   ChainScores(chain, {0, 0, 0}, &estimate_scores);
   if (ChainScores(chain, core::Compose(settled, to_origin), &scores) &&
@@ -217,7 +256,17 @@ AliasResult AliasSearch::Search(const std::deque<ChainScan>& chain) const {
 
   // Every grid pose scored on the last scan, the best ones kept (one per neighbourhood).
   const std::vector<core::Vec2>& last = chain.back().echoes;
-  const std::vector<core::Vec2> coarse = Subsample(last, kCoarseEchoes);
+  // The coarse score takes the last few scans together, in the robot's frame now: one scan of a
+  // corner of a room fits in every room, a short stretch of path less often.
+  std::vector<core::Vec2> coarse;
+  for (size_t k = chain.size() > kCoarseScans ? chain.size() - kCoarseScans : 0; k < chain.size();
+       ++k) {
+    const core::Pose2 rel = core::Compose(to_origin, chain[k].pose);
+    const double c = std::cos(rel.theta), s = std::sin(rel.theta);
+    for (const core::Vec2& p : Subsample(chain[k].echoes, kCoarseEchoes)) {
+      coarse.push_back({rel.x + c * p.x - s * p.y, rel.y + s * p.x + c * p.y});
+    }
+  }
   const int headings = core::CeilToInt(2 * std::numbers::pi / kHeadingStep);
   struct Scored {
     double score;
@@ -236,7 +285,7 @@ AliasResult AliasSearch::Search(const std::deque<ChainScan>& chain) const {
     const double px = (p.x - map_.origin().x) * inv, py = (p.y - map_.origin().y) * inv;
     for (int h = 0; h < headings; ++h) {
       const core::Pose2 pose{p.x, p.y, -std::numbers::pi + h * 2 * std::numbers::pi / headings};
-      scored.push_back({SoftCells(coarse, px, py, cs[h], sn[h]), pose});
+      scored.push_back({SoftCells(coarse, px, py, cs[h], sn[h], blurred_), pose});
     }
   }
   // The best few thousand, in a deterministic order (score, then position and heading).
@@ -259,17 +308,21 @@ AliasResult AliasSearch::Search(const std::deque<ChainScan>& chain) const {
     if (!seen) candidates.push_back(s.pose);
   }
   // Refined on the last scan, then the best few with the whole chain moved there.
-  auto last_score = [&](const core::Pose2& q) { return Soft(last, q); };
+  const std::vector<core::Vec2> last_sparse = Subsample(last, kRefineEchoes);
+  auto last_score = [&](const core::Pose2& q) { return Soft(last_sparse, q, blurred_); };
   std::vector<Scored> refined;
   for (const core::Pose2& c : candidates) {
-    const core::Pose2 q = Climb(c, 0.1, 0.05, last_score);
+    const core::Pose2 q = Climb(c, 0.1, 0.05, 0.01, 0.004, last_score);
     if (!Near(q, estimate)) refined.push_back({chain_score(q), q});
   }
   std::sort(refined.begin(), refined.end(),
             [](const Scored& a, const Scored& b) { return a.score > b.score; });
   if (refined.size() > kChained) refined.resize(kChained);
+  // The places found before are examined again whatever the grid ranks them: a twin that the
+  // grid's shortlist happens to miss this time must not count as ruled out.
+  for (const core::Pose2& k : known) refined.push_back({0, k});
   for (const Scored& r : refined) {
-    const core::Pose2 q = Climb(r.pose, 0.05, 0.02, chain_score);
+    const core::Pose2 q = settle(r.pose);
     if (Near(q, estimate)) continue;
     if (!ChainScores(chain, core::Compose(q, to_origin), &scores)) continue;
     // The alias that the evidence speaks least against.
@@ -280,6 +333,29 @@ AliasResult AliasSearch::Search(const std::deque<ChainScan>& chain) const {
       result.alias_fit = Mean(scores);
       result.evidence = e.difference;
       result.variance = e.variance;
+    }
+  }
+  // The best alias polished on the per-echo scores themselves: along a corridor the fields are
+  // nearly flat, a refinement may stop a few centimetres short of the twin's exact place, and
+  // the echoes and beams that this costs at door jambs would rule out a true twin.
+  if (result.alias) {
+    const core::Pose2 centre = *result.alias;
+    for (double dx : {-0.04, -0.02, 0.0, 0.02, 0.04}) {
+      for (double dy : {-0.04, -0.02, 0.0, 0.02, 0.04}) {
+        for (double dt : {-0.005, 0.0, 0.005}) {
+          const core::Pose2 q{centre.x + dx, centre.y + dy,
+                              core::NormalizeAngle(centre.theta + dt)};
+          if (!ChainScores(chain, core::Compose(q, to_origin), &scores)) continue;
+          const Evidence e = Compare(estimate_scores, scores);
+          if (e.difference - 3 * std::sqrt(e.variance) <
+              result.evidence - 3 * std::sqrt(result.variance)) {
+            result.alias = q;
+            result.alias_fit = Mean(scores);
+            result.evidence = e.difference;
+            result.variance = e.variance;
+          }
+        }
+      }
     }
   }
   // Ruled out when the estimate explains clearly more echoes than the alias: by three standard

@@ -25,7 +25,7 @@ constexpr uint64_t kFilterStream = 1;
 constexpr size_t kChainLength = 150;
 constexpr size_t kMinChain = 5;
 constexpr int kChainEchoes = 90;
-constexpr int kRecheckUpdates = 100;
+constexpr int kRecheckUpdates = 200;
 constexpr size_t kAliasParticles = 300;
 constexpr double kAliasShare = 0.5;
 // The estimate moved more than this from where the odometry took the last one: another
@@ -113,6 +113,7 @@ void Localizer::Remember(const ScanBeams& beams, const core::Pose2& estimate,
   for (int k = 0; k < take; ++k) {
     const int m = n * k / take;
     scan.echoes.push_back({beams.ex[m], beams.ey[m]});
+    if (k % 3 == 0) scan.sparse.push_back(scan.echoes.back());
   }
   scan.pose = estimate;
   chain_.push_back(std::move(scan));
@@ -137,8 +138,16 @@ core::PoseBelief Localizer::Judge(const PoseEstimate& e, double fit,
       (streak_ == v.converged_updates || since_check_ >= kRecheckUpdates) &&
       chain_.size() >= kMinChain) {
     since_check_ = 0;
-    *alias = alias_search_.Search(chain_);
+    // Where the aliases found before are now: moved by the odometry since.
+    std::vector<core::Pose2> known;
+    for (const auto& [pose, odometry] : aliases_) {
+      known.push_back(core::Compose(pose, core::Between(odometry, odometry_)));
+    }
+    *alias = alias_search_.Search(chain_, known);
+    // Only the last search's alias is kept: one the evidence ruled out is forgotten.
+    aliases_.clear();
     if ((*alias)->alias) {
+      aliases_.push_back({*(*alias)->alias, odometry_});
       streak_ = 0;
       // The alias' pose now: the chain's last pose moved as the search moved the chain.
       filter_.AddHypothesis(*(*alias)->alias, 0.1, 0.05, kAliasParticles, kAliasShare);
@@ -179,6 +188,7 @@ ScanResult Localizer::Process(const core::LaserScan& scan, std::vector<Particle>
     particles_ = filter_.size();
     best_fit_ = FitAt(e.mean, beams, fit_distance_);
     Remember(beams, e.mean, scan.robot_pose);
+    odometry_ = scan.robot_pose;
     belief_ = Judge(e, best_fit_, &r.alias_check);
     if (r.alias_check && r.alias_check->alias) belief_.best_weight = filter_.Estimate().weight;
     last_update_odometry_ = scan.robot_pose;

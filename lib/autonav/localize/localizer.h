@@ -85,6 +85,9 @@ class Localizer {
   AliasSearch alias_search_;
   std::deque<ChainScan> chain_;  // the last scans along the estimate's path
   int since_check_ = 0;          // updates since the last alias search
+  // The aliases found so far and the odometry then, to be examined again at the next search.
+  std::vector<std::pair<core::Pose2, core::Pose2>> aliases_;
+  core::Pose2 odometry_;  // of the update being judged
   core::PoseBelief belief_;
   double best_fit_ = -1;
 };

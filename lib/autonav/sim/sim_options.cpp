@@ -182,6 +182,11 @@ void RegisterFollowFlags(CLI::App* app, FollowOptions* o) {
                   "Turns sharper than this (rad) are driven into and turned on the spot")
       ->capture_default_str()
       ->check(Above(0));
+  app->add_option("--turn-in-place", p.turn_in_place,
+                  "A heading error above this (rad) stops the robot to turn on the spot; small "
+                  "values keep it on the plan's segments")
+      ->capture_default_str()
+      ->check(Above(0));
   app->add_option("--duration", o->duration, "Simulated seconds at most (0: from the plan)")
       ->capture_default_str();
   app->add_option("--stall-time", o->stall_time, "Seconds without progress that make a stall")
