@@ -173,10 +173,16 @@ plan_stage() {
       echo "$i,$x,$y" >>"$out/escape.csv"
       if [ "$i" != 0 ] && encodes "$x,$y" "$inflate"; then smt_start="$x,$y" && break; fi
     done < <(tail -n +2 "$out/escape-astar.csv")
-    [ -n "$smt_start" ] || { echo "autonomy: error: no way out of the start's corner" >&2; return 1; }
-    steps=$(lower_bound "$smt_start")
+    if [ -z "$smt_start" ]; then
+      # The whole A* route (to the goal) is narrower than the full clearance: drive it as it is.
+      echo "autonomy: no point of the A* route from $here has $inflate m clearance; the robot" \
+        "drives that route itself, at $escape_inflate m" >&2
+      echo "i,x,y" >"$out/smt-plan.csv"
+    else
+      steps=$(lower_bound "$smt_start")
+    fi
   fi
-  while :; do
+  [ -z "$smt_start" ] || while :; do
     an-encode "$out/obstacles.csv" --start "$smt_start" --goal "$goal" --steps "$steps" \
       --max-step "$max_step" --inflate "$inflate" -o "$out/plan-$steps.smt2" -q
     status=0
@@ -187,9 +193,11 @@ plan_stage() {
     [ "$steps" -lt 256 ] || { echo "autonomy: error: no plan up to M=256" >&2; return 1; }
     steps=$((steps * 2))
   done
-  an-extract "$out/plan-$steps.smt2" "$out/response-$steps.txt" -o "$out/smt-plan.csv" -q
-  an-check "$out/map.yaml" "$out/smt-plan.csv" --inflate "$inflate" --start "$smt_start" \
-    --goal "$goal" -q
+  if [ -n "$smt_start" ]; then
+    an-extract "$out/plan-$steps.smt2" "$out/response-$steps.txt" -o "$out/smt-plan.csv" -q
+    an-check "$out/map.yaml" "$out/smt-plan.csv" --inflate "$inflate" --start "$smt_start" \
+      --goal "$goal" -q
+  fi
   # The plan driven: the escape (if any) and then the SMT plan, checked whole at the escape's
   # clearance (the SMT part was checked at the full one).
   python3 - "$out/escape.csv" "$out/smt-plan.csv" "$out/plan.csv" <<'PY'
