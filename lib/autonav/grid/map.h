@@ -56,4 +56,10 @@ class Map {
   std::vector<Cell> cells_;
 };
 
+// Whether p lies in an occupied cell of `map` (outside the map: no).
+bool OccupiedAt(const Map& map, core::Vec2 p);
+// Whether the segment from a to b touches an occupied cell, tested at half-cell steps (end
+// points included): a quick check for short moves, not an exact cell walk.
+bool SegmentTouchesOccupied(const Map& map, core::Vec2 a, core::Vec2 b);
+
 }  // namespace autonav::grid

@@ -118,28 +118,6 @@ double AliasSearch::SoftChain(const std::deque<ChainScan>& chain, const core::Po
   return sum;
 }
 
-bool AliasSearch::Occupied(core::Vec2 p) const {
-  int i, j;
-  map_.WorldToCell(p, &i, &j);
-  return map_.InBounds(i, j) && map_.at(i, j) == grid::Cell::kOccupied;
-}
-
-bool AliasSearch::Blocked(core::Vec2 a, core::Vec2 b) const {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const int steps = 1 + core::CeilToInt(2 * std::hypot(dx, dy) / map_.resolution());
-  for (int s = 0; s <= steps; ++s) {
-    const double f = static_cast<double>(s) / steps;
-    if (Occupied({a.x + f * dx, a.y + f * dy})) return true;
-  }
-  return false;
-}
-
-double AliasSearch::ChainFit(const std::deque<ChainScan>& chain, const core::Pose2& move) const {
-  std::vector<int8_t> scores;
-  if (!ChainScores(chain, move, &scores)) return -1;
-  return Mean(scores);
-}
-
 bool AliasSearch::ChainScores(const std::deque<ChainScan>& chain, const core::Pose2& move,
                               std::vector<int8_t>* scores) const {
   scores->clear();
@@ -148,7 +126,8 @@ bool AliasSearch::ChainScores(const std::deque<ChainScan>& chain, const core::Po
   for (const ChainScan& scan : chain) {
     const core::Pose2 pose = core::Compose(move, scan.pose);
     // A robot does not drive through walls: such a place cannot be where it was.
-    if (first ? Occupied(pose.position()) : Blocked(previous_pose.position(), pose.position())) {
+    if (first ? grid::OccupiedAt(map_, pose.position())
+              : grid::SegmentTouchesOccupied(map_, previous_pose.position(), pose.position())) {
       return false;
     }
     first = false;
@@ -171,8 +150,9 @@ bool AliasSearch::ChainScores(const std::deque<ChainScan>& chain, const core::Po
         const double range = std::hypot(p.x, p.y);
         if (range > 2 * fit_distance_) {
           const double f = (range - 2 * fit_distance_) / range;
-          if (Blocked(pose.position(),
-                      {pose.x + f * (end.x - pose.x), pose.y + f * (end.y - pose.y)})) {
+          if (grid::SegmentTouchesOccupied(
+                  map_, pose.position(),
+                  {pose.x + f * (end.x - pose.x), pose.y + f * (end.y - pose.y)})) {
             score -= 1;
           }
         }

@@ -65,12 +65,6 @@ class AliasSearch {
   AliasResult Search(const std::deque<ChainScan>& chain,
                      const std::vector<core::Pose2>& known = {}) const;
 
-  // How well the chain fits when every pose is moved by `move` (applied on the left:
-  // pose' = move * pose): the share of its echoes within the fit distance of an occupied cell,
-  // less the share whose beams pass through an occupied cell well before their end; -1 when
-  // the moved path runs through an occupied cell.
-  double ChainFit(const std::deque<ChainScan>& chain, const core::Pose2& move) const;
-
  private:
   struct Evidence {
     double difference = 0;
@@ -81,9 +75,6 @@ class AliasSearch {
   // runs through an occupied cell.
   bool ChainScores(const std::deque<ChainScan>& chain, const core::Pose2& move,
                    std::vector<int8_t>* scores) const;
-  bool Occupied(core::Vec2 p) const;
-  // Whether the segment from a to b touches an occupied cell (tested at half-cell steps).
-  bool Blocked(core::Vec2 a, core::Vec2 b) const;
   // The blurred field's score of echoes `points` (robot frame) seen from `pose`.
   double Soft(const std::vector<core::Vec2>& points, const core::Pose2& pose,
               const std::vector<float>& table) const;

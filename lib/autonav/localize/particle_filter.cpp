@@ -24,20 +24,6 @@ constexpr size_t kMinHypothesisDraws = 20;
 // (not zero: the map may show a wall where an open door now is).
 constexpr double kCrossingPenalty = 1e-3;
 
-// Whether the straight move from a to b passes through an occupied cell of `map`, tested at
-// half-cell steps (end points included).
-bool CrossesOccupied(const grid::Map& map, const core::Pose2& a, const core::Pose2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const int steps = 1 + core::CeilToInt(2 * std::hypot(dx, dy) / map.resolution());
-  for (int s = 0; s <= steps; ++s) {
-    const double f = static_cast<double>(s) / steps;
-    int i, j;
-    map.WorldToCell({a.x + f * dx, a.y + f * dy}, &i, &j);
-    if (map.InBounds(i, j) && map.at(i, j) == grid::Cell::kOccupied) return true;
-  }
-  return false;
-}
-
 // log(exp(a) + exp(b)) without overflow.
 double LogAdd(double a, double b) {
   const double m = std::max(a, b);
@@ -129,7 +115,8 @@ long long ParticleFilter::Predict(const core::Pose2& delta) {
   for (Particle& p : particles_) {
     const core::Pose2 from = p.pose;
     p.pose = MotionModel::Sample(from, step, rng_);
-    if (CrossesOccupied(map_, from, p.pose)) p.weight *= kCrossingPenalty;
+    if (grid::SegmentTouchesOccupied(map_, from.position(), p.pose.position()))
+      p.weight *= kCrossingPenalty;
   }
   Normalize(&particles_);
   return -1;
@@ -284,7 +271,8 @@ void ParticleFilter::DrawFrom(const std::vector<size_t>& members, size_t n, doub
     while (u > c && i + 1 < members.size()) c += particles_[members[++i]].weight;
     const core::Pose2& from = particles_[members[i]].pose;
     const core::Pose2 to = MotionModel::Sample(from, step, rng_);
-    const double penalty = CrossesOccupied(map_, from, to) ? kCrossingPenalty : 1.0;
+    const double penalty =
+        grid::SegmentTouchesOccupied(map_, from.position(), to.position()) ? kCrossingPenalty : 1.0;
     drawn_.push_back({to, penalty * mass / n});
   }
 }
